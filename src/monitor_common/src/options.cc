@@ -147,6 +147,26 @@ void YamlOptionsReader::Finish() const {
   }
 }
 
+namespace {
+void CollectYamlKeys(const YAML::Node& node, const std::string& prefix,
+                     std::vector<std::string>* out) {
+  for (const auto& item : node) {
+    const std::string key = prefix + item.first.as<std::string>();
+    if (item.second.IsMap()) {
+      CollectYamlKeys(item.second, key + ".", out);
+    } else {
+      out->push_back(key);
+    }
+  }
+}
+}  // namespace
+
+std::vector<std::string> ListYamlKeys(const YAML::Node& map) {
+  std::vector<std::string> out;
+  if (map && map.IsMap()) CollectYamlKeys(map, "", &out);
+  return out;
+}
+
 YAML::Node LoadYamlFile(const std::string& path, const std::string& section) {
   std::ifstream in(path);
   if (!in) throw OptionsError(path + ": cannot open file");

@@ -1,5 +1,5 @@
-// Each shipped params file of this package's structs loads, validates and lists every key.
-#include <algorithm>
+// The shipped params files of this package's structs load, validate and list every key.
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -9,34 +9,24 @@
 namespace monitor_common {
 namespace {
 
-void CollectKeys(const YAML::Node& node, const std::string& prefix, std::vector<std::string>* out) {
-  for (const auto& item : node) {
-    const std::string key = prefix + item.first.as<std::string>();
-    if (item.second.IsMap()) {
-      CollectKeys(item.second, key + ".", out);
-    } else {
-      out->push_back(key);
-    }
-  }
-}
+const std::string kParams = MONITOR_PARAMS_DIR;
 
-template <class Options>
-void ExpectFileListsEveryKey(const std::string& file, const std::string& section = "") {
-  const std::string path = std::string(MONITOR_PARAMS_DIR) + "/" + file;
-  EXPECT_NO_THROW(OptionsFromYamlFile<Options>(path, section)) << path;
-  std::vector<std::string> in_file;
-  CollectKeys(LoadYamlFile(path, section), "", &in_file);
-  std::vector<std::string> expected = ListKeys<Options>();
-  std::sort(in_file.begin(), in_file.end());
-  std::sort(expected.begin(), expected.end());
-  EXPECT_EQ(in_file, expected) << path << " must list every key of its options struct";
+TEST(ParamsFilesTest, RobotYaml) {
+  EXPECT_EQ(CheckParamsFile<RobotGeometryOptions>(kParams + "/robot.yaml"), "");
 }
-
-TEST(ParamsFilesTest, RobotYaml) { ExpectFileListsEveryKey<RobotGeometryOptions>("robot.yaml"); }
 
 TEST(ParamsFilesTest, ArmMotionInArmJointPublisherYaml) {
-  EXPECT_NO_THROW(OptionsFromYamlFile<ArmMotionOptions>(
-      std::string(MONITOR_PARAMS_DIR) + "/arm_joint_publisher.yaml", "motion"));
+  EXPECT_EQ(CheckParamsFile<ArmMotionOptions>(kParams + "/arm_joint_publisher.yaml", "motion"), "");
+}
+
+TEST(ParamsFilesTest, CheckParamsFileReportsMissingKeys) {
+  const std::string path = ::testing::TempDir() + "partial_robot.yaml";
+  std::ofstream(path) << "base_width_m: 0.58\n";
+  EXPECT_NE(CheckParamsFile<RobotGeometryOptions>(path).find("missing: base_length_m"),
+            std::string::npos);
+  std::ofstream(path) << "base_width_m: 0.58\nbase_widht_m: 1\n";
+  EXPECT_NE(CheckParamsFile<RobotGeometryOptions>(path).find("unknown key 'base_widht_m'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -160,6 +160,28 @@ Options OptionsFromYamlFile(const std::string& path, const std::string& section 
   return OptionsFromYaml<Options>(node, section.empty() ? path : path + " [" + section + "]");
 }
 
+// Full key paths of the scalar and list entries of a YAML map ("a.b.c"), in file order.
+std::vector<std::string> ListYamlKeys(const YAML::Node& map);
+
+// For the tests of shipped params files: "" when `path` (at `section`) loads, validates and lists
+// exactly the keys of Options; otherwise what is wrong (load error, missing keys, extra keys).
+template <class Options>
+std::string CheckParamsFile(const std::string& path, const std::string& section = "") {
+  try {
+    OptionsFromYamlFile<Options>(path, section);
+  } catch (const OptionsError& e) {
+    return e.what();
+  }
+  const std::vector<std::string> in_file = ListYamlKeys(LoadYamlFile(path, section));
+  const std::set<std::string> file_keys(in_file.begin(), in_file.end());
+  const std::vector<std::string> expected = ListKeys<Options>();
+  std::string missing;
+  for (const auto& key : expected) {
+    if (!file_keys.count(key)) missing += (missing.empty() ? "" : ", ") + key;
+  }
+  return missing.empty() ? "" : path + ": does not list every key; missing: " + missing;
+}
+
 // Writes the options as YAML (every key, current values): used to document defaults.
 class YamlOptionsWriter {
  public:
