@@ -1,0 +1,79 @@
+// grid_from_poses --carmen LOG[.gz] --resolution 0.05 --out M.yaml [--params F.yaml]
+// Occupancy map with known poses (the FLASER x, y, theta fields), written as map_server YAML + PGM.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "monitor_common/csv.h"
+#include "monitor_common/options.h"
+#include "monitor_map/carmen_log.h"
+#include "monitor_map/grid_builder.h"
+#include "monitor_map/map_io.h"
+
+namespace {
+
+[[noreturn]] void Usage(const std::string& error) {
+  std::cerr << "grid_from_poses: " << error << "\n"
+            << "usage: grid_from_poses --carmen LOG[.gz] --resolution 0.05 --out M.yaml "
+               "[--params F.yaml]\n";
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string carmen, out, params, resolution;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) Usage(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--carmen") {
+      carmen = value();
+    } else if (arg == "--out") {
+      out = value();
+    } else if (arg == "--resolution") {
+      resolution = value();
+    } else if (arg == "--params") {
+      params = value();
+    } else if (arg == "-h" || arg == "--help") {
+      Usage("help");
+    } else {
+      Usage("unknown argument '" + arg + "'");
+    }
+  }
+  if (carmen.empty() || out.empty()) Usage("--carmen and --out are required");
+  try {
+    monitor_map::GridBuilderOptions options;
+    if (!params.empty()) {
+      options = monitor_common::OptionsFromYamlFile<monitor_map::GridBuilderOptions>(params);
+    }
+    if (!resolution.empty()) {
+      char* end = nullptr;
+      options.resolution_m = std::strtod(resolution.c_str(), &end);
+      if (end == resolution.c_str() || *end != '\0' || !(options.resolution_m > 0.0)) {
+        Usage("--resolution must be a number > 0, got '" + resolution + "'");
+      }
+    }
+    const std::vector<monitor_map::CarmenScan> scans = monitor_map::ReadCarmenScans(carmen);
+    if (scans.empty()) throw std::runtime_error(carmen + ": no FLASER or ROBOTLASER1 line");
+    const monitor_map::OccupancyGrid grid = monitor_map::BuildGridFromScans(scans, options);
+    monitor_map::SaveMap(grid, out);
+    size_t occupied = 0, free = 0;
+    for (int8_t v : grid.data) {
+      occupied += v == 100;
+      free += v == 0;
+    }
+    std::printf(
+        "grid_from_poses: %zu scans -> %s (%dx%d cells at %.3f m, origin %.3f %.3f; %zu "
+        "occupied, %zu free)\n",
+        scans.size(), out.c_str(), grid.width, grid.height, grid.resolution_m, grid.origin_x_m,
+        grid.origin_y_m, occupied, free);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "grid_from_poses: " << e.what() << "\n";
+    return 1;
+  }
+}
