@@ -94,7 +94,7 @@ def plot_tag_boxplot(runs, path):
         if not data:
             continue
         bp = ax.boxplot(data, positions=positions, widths=width * 0.9, patch_artist=True,
-                        manage_ticks=False)
+                        manage_ticks=False, medianprops={'color': 'black'})
         color = _COLORS[k % len(_COLORS)]
         for box in bp['boxes']:
             box.set_facecolor(color)

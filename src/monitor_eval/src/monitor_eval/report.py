@@ -283,7 +283,7 @@ def build_report(paths, out_dir, labels=None, threshold_m=tm.DEFAULT_THRESHOLD_M
         paper = {'3D error mean': PAPER_TAGS_ROTATING['mean_3d'],
                  '3D error max': PAPER_TAGS_ROTATING['max_3d'],
                  '3D error 85th percentile': 'under 40 cm',
-                 'share under 40 cm': PAPER_TAGS_ROTATING['share_under_40cm'] + ' (85th pct.)'}
+                 'share under 40 cm': PAPER_TAGS_ROTATING['share_under_40cm']}
         blocks.append(('table', header + ['paper (rotating)'],
                        [r + [paper.get(r[0], '-')] for r in rows]))
         blocks.append(('p', 'Errors are estimate minus truth in the map frame, over the target '
