@@ -64,8 +64,10 @@ def _labels(a, count):
         if len(labels) != count or not all(labels):
             raise UsageError('--labels needs %d non-empty comma-separated names' % count)
         return labels
-    names = [os.path.splitext(os.path.basename(p))[0] for p in ([a.est, a.est2][:count])]
-    return names if count == 1 or names[0] != names[1] else ['est', 'est2']
+    if count == 1:
+        return ['estimate']
+    names = [os.path.splitext(os.path.basename(p))[0] for p in (a.est, a.est2)]
+    return names if names[0] != names[1] else ['est', 'est2']
 
 
 def cmd_tags(a):

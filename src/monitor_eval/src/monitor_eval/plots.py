@@ -3,6 +3,7 @@ import matplotlib
 
 matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .io_utils import save_figure_atomically  # noqa: E402
@@ -24,8 +25,9 @@ def plot_ate(ate, path, title='ATE'):
     fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(11, 4.5))
     g = ate['positions_gt']
     e = ate['positions_est_aligned']
-    for k in range(len(g)):
-        ax0.plot([g[k, 0], e[k, 0]], [g[k, 1], e[k, 1]], color='tab:red', lw=0.5, alpha=0.5)
+    step = max(1, len(g) // 1000)  # at most ~1000 error segments
+    segments = np.stack([g[::step, :2], e[::step, :2]], axis=1)
+    ax0.add_collection(LineCollection(segments, colors='tab:red', linewidths=0.5, alpha=0.5))
     ax0.plot(g[:, 0], g[:, 1], '-', color='black', lw=1.2, label='ground truth')
     ax0.plot(e[:, 0], e[:, 1], '-', color='tab:blue', lw=1.2, label='estimate (aligned)')
     ax0.set_xlabel('x [m]')

@@ -13,7 +13,6 @@ import numpy as np
 import yaml
 
 from . import inventory as inv
-from . import plots
 from . import tag_metrics as tm
 from . import trajectory_metrics as trm
 from .io_utils import InputError, load_tum, write_text_atomically
@@ -115,6 +114,7 @@ def inventory_table(res):
 
 def tag_outputs(runs, out_dir, threshold_m):
     """Writes the tag figures into out_dir; returns their file names."""
+    from . import plots  # matplotlib only when plotting (it takes about a second to import)
     names = ('tag_error_cdf.png', 'tag_error_boxplot.png', 'tag_error_histograms.png')
     plots.plot_tag_cdf(runs, os.path.join(out_dir, names[0]), threshold_m)
     plots.plot_tag_boxplot(runs, os.path.join(out_dir, names[1]))
@@ -245,6 +245,7 @@ def build_report(paths, out_dir, labels=None, threshold_m=tm.DEFAULT_THRESHOLD_M
                 'rpe_trans_rmse_m': rpe['translation']['rmse'],
                 'rpe_rot_rmse_deg': rpe['rotation_deg']['rmse']}
             if first:
+                from . import plots
                 plots.plot_ate(ate, os.path.join(out_dir, 'ate.png'), 'ATE of %s' % what)
                 first = False
         if traj_rows:

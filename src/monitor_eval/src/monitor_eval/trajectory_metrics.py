@@ -124,8 +124,14 @@ def compute_ate(gt, est, offset=0.0, max_difference=0.02):
     return result
 
 
-def _rotation_angle(r):
-    return float(np.arccos(np.clip((np.trace(r) - 1.0) / 2.0, -1.0, 1.0)))
+def _inverse(T):
+    """Inverses of (N, 4, 4) rigid transforms."""
+    out = np.zeros_like(T)
+    r_t = np.transpose(T[:, :3, :3], (0, 2, 1))
+    out[:, :3, :3] = r_t
+    out[:, :3, 3] = -np.einsum('nij,nj->ni', r_t, T[:, :3, 3])
+    out[:, 3, 3] = 1.0
+    return out
 
 
 def compute_rpe(gt, est, delta_s=1.0, offset=0.0):
@@ -145,27 +151,27 @@ def compute_rpe(gt, est, delta_s=1.0, offset=0.0):
         if j != n - 1:
             pairs.append((i, j))
     max_dt = 2.0 * float(np.median(np.diff(gt.stamps)))
-    s0, s1, trans, rot = [], [], [], []
+    kept = []
     for i, j in pairs:
         g0 = closest_index(stamps_gt, stamps_est[i] + offset)
         g1 = closest_index(stamps_gt, stamps_est[j] + offset)
-        if (abs(stamps_gt[g0] - (stamps_est[i] + offset)) > max_dt or
-                abs(stamps_gt[g1] - (stamps_est[j] + offset)) > max_dt):
-            continue
-        d_est = np.linalg.inv(T_est[j]) @ T_est[i]
-        d_gt = np.linalg.inv(T_gt[g1]) @ T_gt[g0]
-        e = np.linalg.inv(d_est) @ d_gt
-        s0.append(stamps_est[i])
-        s1.append(stamps_est[j])
-        trans.append(float(np.linalg.norm(e[:3, 3])))
-        rot.append(np.degrees(_rotation_angle(e[:3, :3])))
-    if len(trans) < 1:
+        if (abs(stamps_gt[g0] - (stamps_est[i] + offset)) <= max_dt and
+                abs(stamps_gt[g1] - (stamps_est[j] + offset)) <= max_dt):
+            kept.append((i, j, g0, g1))
+    if not kept:
         raise ValueError('no pose pair %.3f s apart overlaps the ground truth (%s vs %s)' %
                          (delta_s, est.path, gt.path))
+    i, j, g0, g1 = (np.array(c) for c in zip(*kept))
+    d_est = _inverse(T_est[j]) @ T_est[i]
+    d_gt = _inverse(T_gt[g1]) @ T_gt[g0]
+    e = _inverse(d_est) @ d_gt
+    trans = np.linalg.norm(e[:, :3, 3], axis=1)
+    cos = np.clip((np.trace(e[:, :3, :3], axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+    rot = np.degrees(np.arccos(cos))
+    s0, s1 = est.stamps[i], est.stamps[j]
     return {
         'delta_s': delta_s,
         'translation': _stats(trans),
         'rotation_deg': _stats(rot),
-        'stamps_est_0': np.array(s0), 'stamps_est_1': np.array(s1),
-        'trans_errors': np.array(trans), 'rot_errors_deg': np.array(rot),
+        'stamps_est_0': s0, 'stamps_est_1': s1, 'trans_errors': trans, 'rot_errors_deg': rot,
     }
