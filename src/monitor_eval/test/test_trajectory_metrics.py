@@ -1,4 +1,5 @@
 """ATE / RPE on hand-made cases, and the TUM reference values on the shared data."""
+import json
 import math
 import os
 import unittest
@@ -223,6 +224,34 @@ class TumReferenceTest(TempDirTest):
         self.assertEqual(status, 0, err)
         self.assertIn('753 pairs, translation rmse 0.021217 m', out)
         self.assertIn('rotation rmse 0.934480 deg', out)
+
+
+class CommandLineTest(TempDirTest):
+    def test_plots_and_json(self):
+        stamps = np.round(np.arange(0, 3.05, 0.1), 6)
+        p = np.stack([stamps, np.sin(stamps), 0 * stamps], axis=1)
+        gt = self.write('gt.txt', tum_text(stamps, p))
+        est = self.write('est.txt', tum_text(stamps, p * 1.05))
+        for command in ('ate', 'rpe'):
+            png = os.path.join(self.dir, command + '.png')
+            js = os.path.join(self.dir, command + '.json')
+            status, out, err = self.run_cli(command, '--gt', gt, '--est', est, '--plot', png,
+                                            '--json', js)
+            self.assertEqual(status, 0, err)
+            self.assertTrue(out.startswith('monitor_eval %s: ' % command), out)
+            with open(png, 'rb') as f:
+                self.assertEqual(f.read(8), b'\x89PNG\r\n\x1a\n')
+            with open(js) as f:
+                data = json.load(f)
+            if command == 'ate':
+                self.assertEqual(data['pairs'], len(stamps))
+                self.assertEqual(len(data['rotation']), 3)
+                self.assertGreater(data['rmse'], 0.0)
+            else:
+                self.assertEqual(data['delta_s'], 1.0)
+                self.assertEqual(data['translation']['pairs'], 20)
+                self.assertGreater(data['translation']['rmse'], 0.0)
+        self.assertEqual([n for n in os.listdir(self.dir) if n.startswith('.')], [])
 
 
 class TumRoundTripTest(TempDirTest):

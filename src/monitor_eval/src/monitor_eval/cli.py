@@ -134,7 +134,7 @@ def cmd_report(a):
         paths['trajectories'] = [(a.estimated, 'stack estimate')]
     else:
         paths['trajectories'] = [(os.path.join(d, f), what) for f, what in rep.TRAJECTORY_FILES]
-    for key in ('run_yaml', 'gt_tags', 'reads', 'tags', 'tags2', 'groundtruth'):
+    for key in ('run_yaml', 'gt_tags', 'reads', 'tags', 'tags2', 'groundtruth', 'estimated'):
         explicit = getattr(a, key, None)
         if explicit and not os.path.isfile(explicit):
             raise InputError('%s: no such file' % explicit)
