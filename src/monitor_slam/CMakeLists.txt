@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.10)
+project(monitor_slam)
+
+find_package(catkin REQUIRED COMPONENTS monitor_common)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(mrpt-graphslam QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES monitor_slam
+  CATKIN_DEPENDS monitor_common
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# Ceres headers stay in pose_graph_optimizer.cc; OpenCV in the loop-closure sources.
+add_library(monitor_slam
+  src/pose_graph.cc
+  src/graph_io.cc
+  src/pose_graph_optimizer.cc
+  src/initialization.cc
+)
+target_link_libraries(monitor_slam PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen PRIVATE Ceres::ceres)
+
+add_executable(pose_graph_optimize src/pose_graph_optimize_main.cc)
+target_link_libraries(pose_graph_optimize monitor_slam)
+
+# Reference comparison against MRPT's sparse Levenberg-Marquardt, in the same process.
+if(mrpt-graphslam_FOUND)
+  add_executable(bench_pose_graph src/bench_pose_graph_main.cc)
+  target_link_libraries(bench_pose_graph monitor_slam mrpt::graphslam)
+endif()
+
+install(TARGETS monitor_slam pose_graph_optimize
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  monitor_add_gtest(monitor_slam_test
+    test/graph_io_test.cc
+    test/pose_graph_optimizer_test.cc
+    test/params_files_test.cc
+  )
+  target_link_libraries(monitor_slam_test monitor_slam Ceres::ceres)
+  target_compile_definitions(monitor_slam_test PRIVATE
+    MONITOR_PARAMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../params"
+    MONITOR_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}")
+endif()

@@ -1,0 +1,22 @@
+// Initial guesses for pose-graph optimization.
+#ifndef MONITOR_SLAM_INITIALIZATION_H_
+#define MONITOR_SLAM_INITIALIZATION_H_
+
+#include <vector>
+
+#include "monitor_slam/pose_graph.h"
+
+namespace monitor_slam {
+
+// Linear approximation of a 2D pose graph (after Carlone et al., "A fast and accurate approximation
+// for planar pose graph optimization", IJRR 2014): orientations first, by weighted linear least
+// squares on theta_j - theta_i = z_theta + 2 pi k_ij (k_ij from the dead-reckoning chain of the
+// links with use[k] and |to - from| == 1, else from a breadth-first tree of the used links), then
+// positions by linear least squares given the orientations. Only links with use[k] (all when
+// `use` is empty) enter. The `fixed` nodes (or the lowest id) keep their poses; nodes not
+// connected to them keep theirs. Returns false (graph untouched) when a linear solve fails.
+bool LinearInitialization(const std::vector<bool>& use, PoseGraph2* graph);
+
+}  // namespace monitor_slam
+
+#endif  // MONITOR_SLAM_INITIALIZATION_H_
