@@ -124,9 +124,10 @@ class MalformedInputTest(TempDirTest):
 
     def test_usage_errors_exit_2(self):
         good = self.write('good.txt', TUM_OK)
-        for argv in (['ate', '--gt', good], ['frobnicate'], [], ['rpe', '--gt', good, '--est', good,
-                                                                 '--delta', '0'],
-                     ['rpe', '--gt', good, '--est', good, '--delta', 'x'], ['report', '--out', 'x']):
+        cases = (['ate', '--gt', good], ['frobnicate'], [],
+                 ['rpe', '--gt', good, '--est', good, '--delta', '0'],
+                 ['rpe', '--gt', good, '--est', good, '--delta', 'x'], ['report', '--out', 'x'])
+        for argv in cases:
             with self.subTest(argv=argv):
                 status, out, _ = self.run_cli(*argv)
                 self.assertEqual(status, 2)

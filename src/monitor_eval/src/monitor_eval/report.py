@@ -70,8 +70,8 @@ def tag_table(runs):
             ['%d / %d' % (res['scored'], res['localized']) for _, res in runs]]
     for axis in 'xyz':
         rows.append(['error %s: mean +- std' % axis] +
-                    ['%s +- %s' % (cm(res['stats']['mean_' + axis]), cm(res['stats']['std_' + axis]))
-                     for _, res in runs])
+                    ['%s +- %s' % (cm(res['stats']['mean_' + axis]),
+                                   cm(res['stats']['std_' + axis])) for _, res in runs])
     for key, name in (('mean_3d', '3D error mean'), ('median_3d', '3D error median'),
                       ('p85_3d', '3D error 85th percentile'),
                       ('p95_3d', '3D error 95th percentile'), ('max_3d', '3D error max')):
@@ -301,9 +301,10 @@ def build_report(paths, out_dir, labels=None, threshold_m=tm.DEFAULT_THRESHOLD_M
 
     blocks.append(('h', 2, "The paper's figures"))
     blocks.append(('list', [
-        'Table II (inventory): 99-100 % of the tags detected, 130-220 reads/s, 170-250 reads per tag.',
-        'Rotating antennas (Table III, Figs. 12-14): mean 3D error 15-24 cm, 85 % of the tags under '
-        '40 cm, max 52 cm.',
+        'Table II (inventory): 99-100 % of the tags detected, 130-220 reads/s, 170-250 reads '
+        'per tag.',
+        'Rotating antennas (Table III, Figs. 12-14): mean 3D error 15-24 cm, 85 % of the tags '
+        'under 40 cm, max 52 cm.',
         'Source: Motroni, D\'Avella et al., "Advanced RFID-Robot With Rotating Antennas for Smart '
         'Inventory in High-Density Shelving Systems", IEEE J-RFID 2024.']))
 

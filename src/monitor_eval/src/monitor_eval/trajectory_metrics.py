@@ -1,20 +1,20 @@
 """Absolute and relative trajectory errors as the TUM RGB-D benchmark defines them (Sturm et al.,
 IROS 2012; its tools associate.py, evaluate_ate.py, evaluate_rpe.py).
 
-ATE: the two trajectories are associated by timestamp (greedy, closest pairs first, each pose used at
-most once, |t_gt - (t_est + offset)| < max_difference, 0.02 s by default); the estimated positions are
-aligned to the ground-truth positions with the closed-form least-squares rigid motion (Horn 1987,
-unit quaternions; no scale); the error of a pair is the distance between the aligned estimated
-position and the ground-truth position.
+ATE: the two trajectories are associated by timestamp (greedy, closest pairs first, each pose used
+at most once, |t_gt - (t_est + offset)| < max_difference, 0.02 s by default); the estimated
+positions are aligned to the ground-truth positions with the closed-form least-squares rigid
+motion (Horn 1987, unit quaternions; no scale); the error of a pair is the distance between the
+aligned estimated position and the ground-truth position.
 
-RPE (fixed time delta): for every estimated pose i, j is the estimated pose whose time is closest to
-t_i + delta (pairs whose j is the last pose are dropped, as in the TUM tool); each estimated time is
-matched with the closest ground-truth time, and a pair is kept only when both matches are within
+RPE (fixed time delta): for every estimated pose i, j is the estimated pose whose time is closest
+to t_i + delta (pairs whose j is the last pose are dropped, as in the TUM tool); each estimated time
+is matched with the closest ground-truth time, and a pair is kept only when both matches are within
 twice the median ground-truth sampling interval. The error of a pair is, as in the TUM tool, built
-from the motions from pose j back to pose i, D = T_j^-1 T_i:  E = D_est^-1 D_gt; its translation norm
-[m] and rotation angle (arccos((trace(R) - 1) / 2)) are the pair's errors. (With the forward motions
-T_i^-1 T_j the rotation errors are identical but the translation errors differ slightly; the TUM
-reference values are only reproduced with the backward motions.)
+from the motions from pose j back to pose i, D = T_j^-1 T_i: E = D_est^-1 D_gt; its translation
+norm [m] and rotation angle (arccos((trace(R) - 1) / 2)) are the pair's errors. (With the forward
+motions T_i^-1 T_j the rotation errors are identical but the translation errors differ slightly;
+the TUM reference values are only reproduced with the backward motions.)
 """
 import bisect
 
