@@ -1,8 +1,10 @@
 """Tag localization errors against the ground truth (the paper's Table III, Figs. 12-14).
 
 Ground truth CSV: epc,x,y,z,class,target (class e.g. shelf / clothing; target 1 = a tag to be
-localized, 0 = any other tag, e.g. a reference tag). Estimates CSV (sarfid_offline's T.csv): epc,x,y,
-z,quality,n_reads,n_antennas,aperture_x,aperture_y,aperture_z,sigma_x,sigma_y,sigma_z,status; only epc, x, y, z and status are used here. An estimate whose x, y or z is nan (or empty) is a tag
+localized, 0 = any other tag, e.g. a reference tag). Estimates CSV (sarfid_offline's T.csv):
+  epc,x,y,z,quality,n_reads,n_antennas,aperture_x,aperture_y,aperture_z,
+  sigma_x,sigma_y,sigma_z,status
+only epc, x, y, z and status are used here. An estimate whose x, y or z is nan (or empty) is a tag
 that was read but not localized.
 """
 import math
