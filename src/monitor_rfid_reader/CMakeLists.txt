@@ -22,6 +22,7 @@ add_library(monitor_rfid_reader
   src/preset.cc
   src/reader_driver.cc
   src/reads_csv.cc
+  src/replay_source.cc
   src/reader_emulator.cc
 )
 target_include_directories(monitor_rfid_reader PUBLIC include ${catkin_INCLUDE_DIRS})
@@ -48,6 +49,7 @@ if(CATKIN_ENABLE_TESTING)
     test/time_sync_test.cc
     test/event_processor_test.cc
     test/reads_csv_test.cc
+    test/replay_source_test.cc
     test/reader_driver_test.cc
     test/params_files_test.cc
   )
