@@ -13,11 +13,11 @@ SECTIONS = ('# MONITOR inventory round report', '## Run parameters', '## Robot t
 
 
 class ReportTest(TempDirTest):
-    def make_run(self, with_ground_truth=True):
+    def make_run(self, with_ground_truth=True, name='run', antennas='rotating', reads_per_tag=5):
         rng = np.random.default_rng(3)
-        run = os.path.join(self.dir, 'run')
-        self.write('run/run.yaml', 'scenario: shop_c\nantennas: rotating\nrounds: 1\nseed: 42\n'
-                   'trajectory_source: wheel_odom\nduration_s: 60.0\n')
+        run = os.path.join(self.dir, name)
+        self.write(name + '/run.yaml', 'scenario: shop_c\nantennas: %s\nrounds: 1\nseed: 42\n'
+                   'trajectory_source: wheel_odom\nduration_s: 60.0\n' % antennas)
         gt_lines, est_lines, read_lines = ['epc,x,y,z,class,target'], ['epc,x,y,z,status'], []
         for k in range(20):
             epc = 'E%04d' % k
@@ -26,22 +26,22 @@ class ReportTest(TempDirTest):
             gt_lines.append('%s,%.3f,%.3f,%.3f,%s,1' % ((epc,) + tuple(p) + (cls,)))
             e = p + rng.normal(0, 0.1, 3)
             est_lines.append('%s,%.4f,%.4f,%.4f,ok' % ((epc,) + tuple(e)))
-            for r in range(5 + k):
+            for r in range(reads_per_tag + k):
                 read_lines.append('%.3f,%s,%d,866300000,%.3f,-60' % (0.1 * (k + r), epc,
                                                                       1 + r % 4, r * 0.1))
-        self.write('run/tags_ground_truth.csv', '\n'.join(gt_lines) + '\n')
-        self.write('run/tags.csv', '\n'.join(est_lines) + '\n')
+        self.write(name + '/tags_ground_truth.csv', '\n'.join(gt_lines) + '\n')
+        self.write(name + '/tags.csv', '\n'.join(est_lines) + '\n')
         read_lines.sort(key=lambda s: float(s.split(',')[0]))
-        self.write('run/reads.csv', 't,epc,antenna,frequency_hz,phase_rad,rssi_dbm\n' +
+        self.write(name + '/reads.csv', 't,epc,antenna,frequency_hz,phase_rad,rssi_dbm\n' +
                    '\n'.join(read_lines) + '\n')
         if with_ground_truth:
             t = np.arange(0, 20, 0.05)
             p = np.stack([0.1 * t, np.zeros_like(t), np.zeros_like(t)], axis=1)
             q = [(0, 0, math.sin(0.01 * s), math.cos(0.01 * s)) for s in t]
-            self.write('run/groundtruth.txt', tum_text(t, p, q))
+            self.write(name + '/groundtruth.txt', tum_text(t, p, q))
             drift = p + np.stack([np.zeros_like(t), 0.001 * t * t, np.zeros_like(t)], axis=1)
-            self.write('run/wheel_odom.txt', tum_text(t, drift, q))
-            self.write('run/estimated.txt', tum_text(t, p + rng.normal(0, 0.01, p.shape), q))
+            self.write(name + '/wheel_odom.txt', tum_text(t, drift, q))
+            self.write(name + '/estimated.txt', tum_text(t, p + rng.normal(0, 0.01, p.shape), q))
         return run
 
     def read(self, *parts):
@@ -105,6 +105,28 @@ class ReportTest(TempDirTest):
         self.assertIn('Trajectory source used to localize the tags: rgbd_odometry.', md)
         self.assertIn('| tags scored / localized | 20 / 20 | 20 / 1 | - |', md)
         self.assertFalse(os.path.exists(os.path.join(out, 'ate.png')))
+
+    def test_second_run_side_by_side(self):
+        run = self.make_run()
+        run2 = self.make_run(with_ground_truth=False, name='run_fixed', antennas='fixed',
+                             reads_per_tag=1)
+        out = os.path.join(self.dir, 'report')
+        status, stdout, err = self.run_cli('report', '--run', run, '--run2', run2, '--out', out)
+        self.assertEqual(status, 0, err)
+        self.assertIn('rotating mean 3D error', stdout)
+        self.assertIn('fixed mean 3D error', stdout)
+        md = self.read(out, 'report.md')
+        self.assertIn('| metric | rotating | fixed | paper (Table II) |', md)
+        # 20 tags, k + 5 reads (rotating) and k + 1 reads (fixed) for tag k.
+        self.assertIn('| total reads | 290 | 210 | - |', md)
+        self.assertIn('| metric | rotating | fixed | paper (rotating) |', md)
+        summary = json.loads(self.read(out, 'summary.json'))
+        self.assertEqual(summary['inventory2']['total_reads'], 210)
+        self.assertEqual(sorted(summary['tags']), ['fixed', 'rotating'])
+        status, _, err = self.run_cli('report', '--run', run, '--run2', run2, '--out', out,
+                                      '--labels', 'only_one')
+        self.assertEqual(status, 2)
+        self.assertIn('--labels', err)
 
     def test_empty_run_folder_still_has_every_section(self):
         run = os.path.join(self.dir, 'empty_run')

@@ -105,7 +105,8 @@ def cmd_inventory(a):
     _write_json(a.json, res)
     if a.markdown:
         write_text_atomically(a.markdown, rep.render_markdown([('table',) +
-                                                               rep.inventory_table(res)]))
+                                                               rep.inventory_table(
+                                                                   [('this run', res)])]))
     extra = ', %d tags localized' % res['localized'] if est is not None else ''
     print('%s inventory: %d/%d tags detected (%.1f %%), %d reads, reads per tag mean %.1f min %d '
           'max %d, duration %.1f s, %.1f reads/s%s' %
@@ -118,8 +119,9 @@ def cmd_report(a):
     if not a.run and not (a.gt_tags or a.groundtruth):
         raise UsageError('report needs --run DIR or explicit input files')
     d = a.run or ''
-    if a.run and not os.path.isdir(a.run):
-        raise InputError('%s: no such run folder' % a.run)
+    for folder in (a.run, a.run2):
+        if folder and not os.path.isdir(folder):
+            raise InputError('%s: no such run folder' % folder)
     pick = lambda flag, name: flag or (os.path.join(d, name) if d else None)  # noqa: E731
     paths = {
         'run_dir': a.run,
@@ -127,20 +129,24 @@ def cmd_report(a):
         'gt_tags': pick(a.gt_tags, 'tags_ground_truth.csv'),
         'reads': pick(a.reads, 'reads.csv'),
         'tags': pick(a.tags, 'tags.csv'),
-        'tags2': a.tags2,
+        'tags2': a.tags2 or (os.path.join(a.run2, 'tags.csv') if a.run2 else None),
+        'reads2': a.reads2 or (os.path.join(a.run2, 'reads.csv') if a.run2 else None),
+        'run_yaml2': os.path.join(a.run2, 'run.yaml') if a.run2 else None,
         'groundtruth': pick(a.groundtruth, 'groundtruth.txt'),
     }
     if a.estimated:
         paths['trajectories'] = [(a.estimated, 'stack estimate')]
     else:
         paths['trajectories'] = [(os.path.join(d, f), what) for f, what in rep.TRAJECTORY_FILES]
-    for key in ('run_yaml', 'gt_tags', 'reads', 'tags', 'tags2', 'groundtruth', 'estimated'):
+    for key in ('run_yaml', 'gt_tags', 'reads', 'tags', 'tags2', 'reads2', 'groundtruth',
+                'estimated'):
         explicit = getattr(a, key, None)
         if explicit and not os.path.isfile(explicit):
             raise InputError('%s: no such file' % explicit)
     labels = [s.strip() for s in a.labels.split(',')] if a.labels else None
-    if labels is not None and (len(labels) != (2 if a.tags2 else 1) or not all(labels)):
-        raise UsageError('--labels needs one name per tag file')
+    two = bool(paths['tags2'] or paths['reads2'])
+    if labels is not None and (len(labels) != (2 if two else 1) or not all(labels)):
+        raise UsageError('--labels needs one name per run (%d)' % (2 if two else 1))
     summary = rep.build_report(paths, a.out, labels, a.threshold, a.trajectory_source)
     parts = ['trajectory source %s' % summary['trajectory_source']]
     for f, t in summary.get('trajectories', {}).items():
@@ -211,8 +217,12 @@ def make_parser():
     s.add_argument('--gt-tags', help='tag ground truth (default RUN/tags_ground_truth.csv)')
     s.add_argument('--reads', help='reads (default RUN/reads.csv)')
     s.add_argument('--tags', help='tag estimates (default RUN/tags.csv)')
-    s.add_argument('--tags2', help='second tag estimates to compare (e.g. fixed antennas)')
-    s.add_argument('--labels', help='names of the tag runs, e.g. rotating,fixed')
+    s.add_argument('--run2', help='second run folder to compare (e.g. fixed antennas): its '
+                   'tags.csv, reads.csv and run.yaml, scored against the first tag ground truth')
+    s.add_argument('--tags2', help='second tag estimates (default RUN2/tags.csv)')
+    s.add_argument('--reads2', help='second reads (default RUN2/reads.csv)')
+    s.add_argument('--labels', help='names of the two runs, e.g. rotating,fixed (default: the '
+                   'runs\' antennas in run.yaml)')
     s.add_argument('--groundtruth', help='ground-truth trajectory (default RUN/groundtruth.txt)')
     s.add_argument('--estimated', help='estimated trajectory (default RUN/estimated.txt, and '
                    'RUN/t265.txt, RUN/wheel_odom.txt when present)')

@@ -92,23 +92,25 @@ def class_table(runs):
     return header, rows
 
 
-def inventory_table(res):
-    header = ['metric', 'this run', 'paper (Table II)']
-    rows = [
-        ['detected / total tags', '%d / %d (%s)' % (res['detected'], res['total_tags'],
-                                                    pct(res['detected_share'])),
-         PAPER_INVENTORY['detected']],
-        ['target tags detected', '%d / %d' % (res['detected_targets'], res['target_tags']), '-'],
-        ['total reads', str(res['total_reads']), '-'],
-        ['reads per tag (mean, min, max)', '%s, %d, %d' % (num(res['reads_per_tag_mean']),
-                                                           res['reads_per_tag_min'],
-                                                           res['reads_per_tag_max']),
-         PAPER_INVENTORY['reads_per_tag']],
-        ['duration', '%s s' % num(res['duration_s']), '-'],
-        ['reads per second', num(res['reads_per_s']), PAPER_INVENTORY['reads_per_s']],
+def inventory_table(results):
+    """Table II-style rows for [(label, compute_inventory result)], with the paper's column."""
+    header = ['metric'] + [label for label, _ in results] + ['paper (Table II)']
+    per_run = [
+        ('detected / total tags', lambda r: '%d / %d (%s)' % (
+            r['detected'], r['total_tags'], pct(r['detected_share'])), PAPER_INVENTORY['detected']),
+        ('target tags detected', lambda r: '%d / %d' % (r['detected_targets'], r['target_tags']),
+         '-'),
+        ('total reads', lambda r: str(r['total_reads']), '-'),
+        ('reads per tag (mean, min, max)', lambda r: '%s, %d, %d' % (
+            num(r['reads_per_tag_mean']), r['reads_per_tag_min'], r['reads_per_tag_max']),
+         PAPER_INVENTORY['reads_per_tag']),
+        ('duration', lambda r: '%s s' % num(r['duration_s']), '-'),
+        ('reads per second', lambda r: num(r['reads_per_s']), PAPER_INVENTORY['reads_per_s']),
     ]
-    if 'localized' in res:
-        rows.append(['tags localized', '%d / %d' % (res['localized'], res['total_tags']), '-'])
+    if all('localized' in r for _, r in results):
+        per_run.append(('tags localized', lambda r: '%d / %d' % (r['localized'], r['total_tags']),
+                        '-'))
+    rows = [[name] + [f(r) for _, r in results] + [paper] for name, f, paper in per_run]
     return header, rows
 
 
@@ -197,8 +199,10 @@ def render_html(blocks, title):
 
 def build_report(paths, out_dir, labels=None, threshold_m=tm.DEFAULT_THRESHOLD_M,
                  trajectory_source=None, title='MONITOR inventory round report'):
-    """paths: dict with optional keys run_dir, run_yaml, gt_tags, reads, tags, tags2, groundtruth,
-    and trajectories (list of (file, description) to score against groundtruth). Missing inputs
+    """paths: dict with optional keys run_dir, run_yaml, gt_tags, reads, tags, groundtruth, the
+    second run's run_yaml2, reads2, tags2 (scored against the same tag ground truth), and
+    trajectories (list of (file, description) to score against groundtruth). labels: names of
+    the first and second run (default: each run.yaml's `antennas`). Missing inputs
     make their section say so; malformed ones raise InputError. Writes report.md, report.html,
     the PNGs, tag_errors.csv and summary.json into out_dir; returns the summary dict."""
     os.makedirs(out_dir, exist_ok=True)
@@ -260,24 +264,32 @@ def build_report(paths, out_dir, labels=None, threshold_m=tm.DEFAULT_THRESHOLD_M
 
     gt_tags = tm.load_ground_truth_tags(paths['gt_tags']) if exists('gt_tags') else None
     estimates = tm.load_tag_estimates(paths['tags']) if exists('tags') else None
+    run2 = load_run_yaml(paths['run_yaml2']) if exists('run_yaml2') else {}
+    label1 = labels[0] if labels else str(run.get('antennas', 'this run'))
+    label2 = labels[1] if labels and len(labels) > 1 else str(run2.get('antennas', 'second run'))
+    if label2 == label1:
+        label1, label2 = label1 + ' (1)', label2 + ' (2)'
 
     blocks.append(('h', 2, 'Inventory'))
+    estimates2 = tm.load_tag_estimates(paths['tags2']) if exists('tags2') else None
     if gt_tags is not None and exists('reads'):
-        res = inv.compute_inventory(gt_tags, inv.load_reads(paths['reads']), estimates)
-        summary['inventory'] = res
-        blocks.append(('table',) + inventory_table(res))
+        results = [(label1, inv.compute_inventory(gt_tags, inv.load_reads(paths['reads']),
+                                                  estimates))]
+        if exists('reads2'):
+            results.append((label2, inv.compute_inventory(
+                gt_tags, inv.load_reads(paths['reads2']), estimates2)))
+        summary['inventory'] = results[0][1]
+        if len(results) > 1:
+            summary['inventory2'] = results[1][1]
+        blocks.append(('table',) + inventory_table(results))
     else:
         blocks.append(('p', 'Needs tags_ground_truth.csv and reads.csv: not computed.'))
 
     blocks.append(('h', 2, 'Tag localization'))
     if gt_tags is not None and estimates is not None:
-        default_label = str(run.get('antennas', 'estimate'))
-        runs = [((labels or [default_label])[0], tm.compute_tag_errors(gt_tags, estimates,
-                                                                       threshold_m))]
-        if exists('tags2'):
-            label2 = labels[1] if labels and len(labels) > 1 else 'second run'
-            runs.append((label2, tm.compute_tag_errors(
-                gt_tags, tm.load_tag_estimates(paths['tags2']), threshold_m)))
+        runs = [(label1, tm.compute_tag_errors(gt_tags, estimates, threshold_m))]
+        if estimates2 is not None:
+            runs.append((label2, tm.compute_tag_errors(gt_tags, estimates2, threshold_m)))
         summary['tags'] = {label: {k: v for k, v in res.items() if k != 'rows'}
                            for label, res in runs}
         header, rows = tag_table(runs)
