@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   int tags = 20, malformed_every = 0, drop_every = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a.rfind("__", 0) == 0) continue;  // roslaunch's __name:= / __log:=
     if (i + 1 >= argc) return Usage("missing value after " + a);
     const std::string v = argv[++i];
     try {
