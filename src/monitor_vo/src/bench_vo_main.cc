@@ -1,0 +1,243 @@
+// bench_vo [--tum DIR] [--open3d DIR]: our RGB-D odometry and OpenCV contrib's
+// cv::rgbd::RgbdOdometry (frame to frame, default parameters) side by side in one process on the
+// same frames, on one thread (cv::setNumThreads(1)). Prints ATE / RPE (TUM definitions) on the
+// TUM sequence, per-pair relative errors on the Open3D frames, and the median time per frame of
+// both with their ratio. Defaults: $MONITOR_DATA/tum_fr1_rpy_first100 and $MONITOR_DATA/open3d_rgbd
+// (MONITOR_DATA defaults to ../shared/data).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/eigen.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/rgbd.hpp>
+
+#include "monitor_common/trajectory.h"
+#include "monitor_vo/rgbd_odometry.h"
+#include "monitor_vo/trajectory_metrics.h"
+#include "monitor_vo/tum_dataset.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Frame {
+  double t_s;
+  cv::Mat bgr, grey, depth16, depth_m;
+};
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double AngleDeg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
+
+// OpenCV's reference odometry chained frame to frame; returns camera poses in the first frame.
+std::vector<Eigen::Isometry3d> RunOpenCv(const std::vector<Frame>& frames,
+                                         const monitor_vo::CameraOptions& camera,
+                                         std::vector<double>* times_ms, int* failures) {
+  const cv::Mat K =
+      (cv::Mat_<float>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+  cv::Ptr<cv::rgbd::RgbdOdometry> odometry = cv::rgbd::RgbdOdometry::create(K);
+  std::vector<Eigen::Isometry3d> poses{Eigen::Isometry3d::Identity()};
+  *failures = 0;
+  for (size_t i = 1; i < frames.size(); ++i) {
+    cv::Mat Rt;
+    const auto start = Clock::now();
+    const bool ok = odometry->compute(frames[i - 1].grey, frames[i - 1].depth_m, cv::Mat(),
+                                      frames[i].grey, frames[i].depth_m, cv::Mat(), Rt);
+    times_ms->push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    Eigen::Isometry3d T_cur_prev = Eigen::Isometry3d::Identity();
+    if (ok) {
+      Eigen::Matrix4d M;
+      cv::cv2eigen(Rt, M);
+      T_cur_prev.matrix() = M;
+    } else {
+      ++*failures;
+    }
+    poses.push_back(poses.back() * T_cur_prev.inverse());
+  }
+  return poses;
+}
+
+// Ours; invalid poses (lost frames) are left out of *valid.
+std::vector<Eigen::Isometry3d> RunOurs(const std::vector<Frame>& frames,
+                                       const monitor_vo::CameraOptions& camera,
+                                       std::vector<double>* times_ms, std::vector<bool>* valid,
+                                       int* lost) {
+  monitor_vo::RgbdOdometry odometry(camera, monitor_vo::RgbdOdometryOptions());
+  std::vector<Eigen::Isometry3d> poses;
+  *lost = 0;
+  for (const Frame& f : frames) {
+    const auto start = Clock::now();
+    const monitor_vo::OdometryResult r = odometry.Process(f.t_s, f.bgr, f.depth16);
+    times_ms->push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    poses.push_back(r.T_world_cam);
+    valid->push_back(r.pose_valid());
+    if (!r.pose_valid()) ++*lost;
+  }
+  return poses;
+}
+
+monitor_common::Trajectory ToTrajectory(const std::vector<Frame>& frames,
+                                        const std::vector<Eigen::Isometry3d>& poses,
+                                        const std::vector<bool>* valid) {
+  monitor_common::Trajectory traj;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (!valid || (*valid)[i]) traj.Add(frames[i].t_s, poses[i]);
+  }
+  return traj;
+}
+
+int BenchTum(const std::string& dir) {
+  const auto pairs =
+      monitor_vo::AssociateRgbd(monitor_vo::ReadTumList(dir + "/rgb.txt", dir),
+                                monitor_vo::ReadTumList(dir + "/depth.txt", dir), 0.02);
+  const monitor_vo::CameraOptions camera;  // TUM fr1 intrinsics, 5000 per metre
+  std::vector<Frame> frames;
+  for (const auto& p : pairs) {
+    Frame f;
+    f.t_s = p.t_s;
+    f.bgr = monitor_vo::ReadColourImage(p.rgb_path);
+    cv::cvtColor(f.bgr, f.grey, cv::COLOR_BGR2GRAY);
+    f.depth16 = monitor_vo::ReadDepthImage(p.depth_path);
+    f.depth16.convertTo(f.depth_m, CV_32F, 1.0 / camera.depth_scale);
+    f.depth_m.setTo(std::numeric_limits<float>::quiet_NaN(), f.depth16 == 0);
+    frames.push_back(f);
+  }
+  const auto gt = monitor_common::Trajectory::LoadTum(dir + "/groundtruth.txt");
+  std::vector<double> t_ours, t_cv;
+  std::vector<bool> valid;
+  int lost = 0, failures = 0;
+  const auto ours = RunOurs(frames, camera, &t_ours, &valid, &lost);
+  const auto ref = RunOpenCv(frames, camera, &t_cv, &failures);
+  const auto traj_ours = ToTrajectory(frames, ours, &valid);
+  const auto traj_cv = ToTrajectory(frames, ref, nullptr);
+  const auto ate_o = monitor_vo::ComputeAte(traj_ours, gt);
+  const auto ate_c = monitor_vo::ComputeAte(traj_cv, gt);
+  const auto rpe_o = monitor_vo::ComputeRpe(traj_ours, gt);
+  const auto rpe_c = monitor_vo::ComputeRpe(traj_cv, gt);
+  std::printf("TUM %s: %zu frames %dx%d\n", dir.c_str(), frames.size(), camera.width,
+              camera.height);
+  std::printf(
+      "  %-26s ATE RMSE %.4f m (%d pairs)  RPE(1 s) %.4f m / %.3f deg (%d pairs)  "
+      "median %.2f ms/frame  lost %d\n",
+      "ours (F2M, ORB, PnP+GN)", ate_o.rmse_m, ate_o.pairs, rpe_o.trans_rmse_m, rpe_o.rot_rmse_deg,
+      rpe_o.pairs, Median(t_ours), lost);
+  std::printf(
+      "  %-26s ATE RMSE %.4f m (%d pairs)  RPE(1 s) %.4f m / %.3f deg (%d pairs)  "
+      "median %.2f ms/frame  failed %d\n",
+      "cv::rgbd::RgbdOdometry", ate_c.rmse_m, ate_c.pairs, rpe_c.trans_rmse_m, rpe_c.rot_rmse_deg,
+      rpe_c.pairs, Median(t_cv), failures);
+  std::printf("  time ratio OpenCV / ours: %.2f  ATE ratio ours / OpenCV: %.2f\n",
+              Median(t_cv) / Median(t_ours), ate_o.rmse_m / ate_c.rmse_m);
+  return 0;
+}
+
+// Open3D's .log: "id id n" then a 4x4 matrix, per frame.
+std::vector<Eigen::Isometry3d> ReadOpen3dLog(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::vector<Eigen::Isometry3d> poses;
+  int a, b, n;
+  while (in >> a >> b >> n) {
+    Eigen::Matrix4d M;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) in >> M(r, c);
+    if (!in) throw std::runtime_error(path + ": truncated matrix");
+    Eigen::Isometry3d T;
+    T.matrix() = M;
+    poses.push_back(T);
+  }
+  return poses;
+}
+
+int BenchOpen3d(const std::string& dir) {
+  monitor_vo::CameraOptions camera;
+  camera.fx = camera.fy = 525.0;
+  camera.cx = 319.5;
+  camera.cy = 239.5;
+  camera.depth_scale = 1000.0;
+  const auto gt = ReadOpen3dLog(dir + "/RGBD/trajectory.log");
+  std::vector<Frame> frames;
+  for (int i = 0; i < 5; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%05d", i);
+    Frame f;
+    f.t_s = i / 30.0;
+    f.bgr = monitor_vo::ReadColourImage(dir + "/RGBD/color/" + name + ".jpg");
+    cv::cvtColor(f.bgr, f.grey, cv::COLOR_BGR2GRAY);
+    f.depth16 = monitor_vo::ReadDepthImage(dir + "/RGBD/depth/" + name + ".png");
+    f.depth16.convertTo(f.depth_m, CV_32F, 1.0 / camera.depth_scale);
+    f.depth_m.setTo(std::numeric_limits<float>::quiet_NaN(), f.depth16 == 0);
+    frames.push_back(f);
+  }
+  std::vector<double> t_ours, t_cv;
+  std::vector<bool> valid;
+  int lost = 0, failures = 0;
+  const auto ours = RunOurs(frames, camera, &t_ours, &valid, &lost);
+  const auto ref = RunOpenCv(frames, camera, &t_cv, &failures);
+  std::printf("Open3D %s: %zu frames, per-pair relative pose error (translation, rotation)\n",
+              dir.c_str(), frames.size());
+  double worst_t = 0, worst_r = 0, worst_tc = 0, worst_rc = 0;
+  for (size_t i = 1; i < frames.size(); ++i) {
+    const Eigen::Isometry3d d_gt = gt[i - 1].inverse() * gt[i];
+    const Eigen::Isometry3d e_o = d_gt.inverse() * (ours[i - 1].inverse() * ours[i]);
+    const Eigen::Isometry3d e_c = d_gt.inverse() * (ref[i - 1].inverse() * ref[i]);
+    std::printf("  pair %zu-%zu: ours %.2f mm %.3f deg%s | OpenCV %.2f mm %.3f deg\n", i - 1, i,
+                1e3 * e_o.translation().norm(), AngleDeg(e_o.linear()),
+                valid[i] && valid[i - 1] ? "" : " (lost)", 1e3 * e_c.translation().norm(),
+                AngleDeg(e_c.linear()));
+    worst_t = std::max(worst_t, e_o.translation().norm());
+    worst_r = std::max(worst_r, AngleDeg(e_o.linear()));
+    worst_tc = std::max(worst_tc, e_c.translation().norm());
+    worst_rc = std::max(worst_rc, AngleDeg(e_c.linear()));
+  }
+  std::printf(
+      "  worst pair: ours %.2f mm %.3f deg (target < 10 mm, < 0.5 deg: %s) | OpenCV %.2f mm "
+      "%.3f deg\n",
+      1e3 * worst_t, worst_r, worst_t < 0.01 && worst_r < 0.5 && lost == 0 ? "met" : "MISSED",
+      1e3 * worst_tc, worst_rc);
+  std::printf("  median ms/frame: ours %.2f, OpenCV %.2f (ratio OpenCV / ours %.2f)\n",
+              Median(t_ours), Median(t_cv), Median(t_cv) / Median(t_ours));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* env = std::getenv("MONITOR_DATA");
+  const std::string data = env ? env : "../shared/data";
+  std::string tum = data + "/tum_fr1_rpy_first100", open3d = data + "/open3d_rgbd";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    if (key == "--tum") {
+      tum = argv[i + 1];
+    } else if (key == "--open3d") {
+      open3d = argv[i + 1];
+    } else {
+      std::cerr << "bench_vo: unknown argument '" << key << "' (usage: bench_vo [--tum DIR] "
+                << "[--open3d DIR])\n";
+      return 2;
+    }
+  }
+  cv::setNumThreads(1);
+  try {
+    BenchTum(tum);
+    BenchOpen3d(open3d);
+  } catch (const std::exception& e) {
+    std::cerr << "bench_vo: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

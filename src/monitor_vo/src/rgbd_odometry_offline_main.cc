@@ -1,0 +1,132 @@
+// rgbd_odometry_offline --dataset DIR --out traj.txt [--prior prior.txt] [--camera cam.yaml]
+//                       [--params F.yaml]
+// Runs the RGB-D odometry on a TUM-layout sequence and writes the camera trajectory (TUM format,
+// camera poses in the first camera's frame) for the frames with a valid pose.
+#include <algorithm>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "monitor_common/csv.h"
+#include "monitor_common/options.h"
+#include "monitor_common/trajectory.h"
+#include "monitor_vo/camera.h"
+#include "monitor_vo/rgbd_odometry.h"
+#include "monitor_vo/tum_dataset.h"
+
+namespace {
+
+constexpr char kTool[] = "rgbd_odometry_offline";
+constexpr double kAssociationMaxDifferenceS = 0.02;
+
+int Usage(const std::string& message) {
+  std::cerr << kTool << ": " << message
+            << " (usage: rgbd_odometry_offline --dataset DIR --out traj.txt [--prior prior.txt]"
+               " [--camera cam.yaml] [--params F.yaml])\n";
+  return 2;
+}
+
+int Run(const std::map<std::string, std::string>& args) {
+  using monitor_common::InputError;
+  const std::string dir = args.at("--dataset");
+  monitor_vo::CameraOptions camera;
+  if (args.count("--camera")) camera = monitor_vo::LoadCameraYaml(args.at("--camera"));
+  monitor_vo::RgbdOdometryOptions options;
+  if (args.count("--params")) {
+    options =
+        monitor_common::OptionsFromYamlFile<monitor_vo::RgbdOdometryOptions>(args.at("--params"));
+  }
+  monitor_common::Trajectory prior;
+  const bool have_prior = args.count("--prior") > 0;
+  if (have_prior) {
+    prior = monitor_common::Trajectory::LoadTum(args.at("--prior"));
+    if (prior.size() < 2) throw InputError(args.at("--prior") + ": fewer than 2 poses");
+  }
+  const auto rgb = monitor_vo::ReadTumList(dir + "/rgb.txt", dir);
+  const auto depth = monitor_vo::ReadTumList(dir + "/depth.txt", dir);
+  int skipped = 0;
+  const auto pairs = monitor_vo::AssociateRgbd(rgb, depth, kAssociationMaxDifferenceS, &skipped);
+  if (pairs.empty()) {
+    throw InputError(dir + "/rgb.txt: no colour frame has a depth frame within 0.02 s");
+  }
+
+  monitor_vo::RgbdOdometry odometry(camera, options);
+  monitor_common::Trajectory out;
+  std::map<monitor_vo::TrackingState, int> states;
+  std::vector<double> times_ms;
+  int no_prior = 0, segments = 0;
+  bool have_prev_prior = false;
+  Eigen::Isometry3d prev_prior = Eigen::Isometry3d::Identity();
+  for (const auto& pair : pairs) {
+    cv::Mat image, depth_image;
+    try {
+      image = monitor_vo::ReadColourImage(pair.rgb_path);
+    } catch (const InputError& e) {
+      throw InputError(pair.rgb_where + ": " + e.what());
+    }
+    try {
+      depth_image = monitor_vo::ReadDepthImage(pair.depth_path);
+    } catch (const InputError& e) {
+      throw InputError(pair.depth_where + ": " + e.what());
+    }
+    Eigen::Isometry3d motion;
+    const Eigen::Isometry3d* motion_ptr = nullptr;
+    if (have_prior) {
+      Eigen::Isometry3d T_prior;
+      if (prior.Interpolate(pair.t_s, &T_prior)) {
+        if (have_prev_prior) {
+          motion = prev_prior.inverse() * T_prior;
+          motion_ptr = &motion;
+        }
+        prev_prior = T_prior;
+        have_prev_prior = true;
+      } else {
+        ++no_prior;
+        have_prev_prior = false;
+      }
+    }
+    const monitor_vo::OdometryResult r = odometry.Process(pair.t_s, image, depth_image, motion_ptr);
+    if (r.state == monitor_vo::TrackingState::kInvalidInput) {
+      throw InputError(pair.rgb_where + ": " + r.message);
+    }
+    ++states[r.state];
+    times_ms.push_back(r.time_ms);
+    if (r.state == monitor_vo::TrackingState::kInitializing) ++segments;
+    if (r.pose_valid()) out.Add(r.t_s, r.T_world_cam);
+  }
+  if (out.empty()) throw InputError(dir + ": no frame could be tracked");
+  out.SaveTum(args.at("--out"));
+  std::sort(times_ms.begin(), times_ms.end());
+  std::cout << kTool << ": " << pairs.size() << " frames (" << skipped
+            << " colour frames without depth skipped), " << states[monitor_vo::TrackingState::kOk]
+            << " ok, " << states[monitor_vo::TrackingState::kLost] << " lost, " << segments
+            << " map starts, median " << times_ms[times_ms.size() / 2] << " ms/frame";
+  if (have_prior) std::cout << ", " << no_prior << " frames outside the prior";
+  std::cout << " -> " << args.at("--out") << " (" << out.size() << " poses)\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> args;
+  const std::vector<std::string> known = {"--dataset", "--out", "--prior", "--camera", "--params"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string key = argv[i];
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      return Usage("unknown argument '" + key + "'");
+    }
+    if (i + 1 >= argc) return Usage(key + " needs a value");
+    if (args.count(key)) return Usage(key + " given twice");
+    args[key] = argv[++i];
+  }
+  if (!args.count("--dataset")) return Usage("--dataset is required");
+  if (!args.count("--out")) return Usage("--out is required");
+  try {
+    return Run(args);
+  } catch (const std::exception& e) {
+    std::cerr << kTool << ": " << e.what() << "\n";
+    return 1;
+  }
+}

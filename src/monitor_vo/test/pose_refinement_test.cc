@@ -1,0 +1,80 @@
+#include "monitor_vo/pose_refinement.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace monitor_vo {
+namespace {
+
+Eigen::Isometry3d SomePose() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  T.translation() << 0.2, -0.1, 0.3;
+  return T;
+}
+
+TEST(PoseRefinementTest, JacobianMatchesNumericalDerivative) {
+  const CameraOptions camera;
+  const Eigen::Isometry3d T = SomePose();
+  const Eigen::Vector3d p_world(0.4, -0.3, 2.5);
+  const Eigen::Vector2d uv(300, 200);
+  Eigen::Vector2d r0;
+  Eigen::Matrix<double, 2, 6> J;
+  ASSERT_TRUE(ReprojectionResidual(camera, T, p_world, uv, &r0, &J));
+  const double h = 1e-6;
+  for (int k = 0; k < 6; ++k) {
+    Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
+    d(k) = h;
+    Eigen::Vector2d rp, rm;
+    ASSERT_TRUE(ReprojectionResidual(camera, ExpSe3(d) * T, p_world, uv, &rp, nullptr));
+    ASSERT_TRUE(ReprojectionResidual(camera, ExpSe3(-d) * T, p_world, uv, &rm, nullptr));
+    const Eigen::Vector2d numeric = (rp - rm) / (2 * h);
+    EXPECT_LT((numeric - J.col(k)).norm(), 1e-4 * (1.0 + J.col(k).norm())) << "column " << k;
+  }
+}
+
+TEST(PoseRefinementTest, ExpOfSmallRotationIsOrthonormal) {
+  Eigen::Matrix<double, 6, 1> d;
+  d << 0.1, 0.2, -0.1, 0.5, -0.2, 0.1;
+  const Eigen::Isometry3d T = ExpSe3(d);
+  EXPECT_LT((T.linear() * T.linear().transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  EXPECT_NEAR(Eigen::AngleAxisd(T.linear()).angle(), d.tail<3>().norm(), 1e-12);
+}
+
+TEST(PoseRefinementTest, PointBehindCameraIsRejected) {
+  const CameraOptions camera;
+  Eigen::Vector2d r(7, 7);
+  EXPECT_FALSE(ReprojectionResidual(camera, Eigen::Isometry3d::Identity(),
+                                    Eigen::Vector3d(0, 0, -1), Eigen::Vector2d(0, 0), &r, nullptr));
+  EXPECT_EQ(r, Eigen::Vector2d(7, 7));
+}
+
+TEST(PoseRefinementTest, RecoversPoseDespiteOutliers) {
+  const CameraOptions camera;
+  const Eigen::Isometry3d T_true = SomePose();
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> ux(-1.5, 1.5), uz(1.0, 4.0);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::uniform_real_distribution<double> outlier(-40, 40);
+  std::vector<Eigen::Vector3d> pw;
+  std::vector<Eigen::Vector2d> uv;
+  while (pw.size() < 200) {
+    const Eigen::Vector3d p_cam(ux(rng), ux(rng), uz(rng));
+    Eigen::Vector2d obs = camera.Project(p_cam) + Eigen::Vector2d(noise(rng), noise(rng));
+    if (pw.size() % 10 == 0) obs += Eigen::Vector2d(outlier(rng), outlier(rng));  // 10 % outliers
+    pw.push_back(T_true.inverse() * p_cam);
+    uv.push_back(obs);
+  }
+  Eigen::Matrix<double, 6, 1> d;
+  d << 0.05, -0.03, 0.04, 0.03, 0.02, -0.04;
+  const PoseRefinementOptions options;
+  const RefinementResult r = RefinePose(camera, options, pw, uv, ExpSe3(d) * T_true);
+  EXPECT_LT(r.final_cost, r.initial_cost);
+  const Eigen::Isometry3d err = r.T_cam_world.inverse() * T_true;
+  EXPECT_LT(err.translation().norm(), 0.005);
+  EXPECT_LT(Eigen::AngleAxisd(err.linear()).angle(), 0.1 * M_PI / 180);
+}
+
+}  // namespace
+}  // namespace monitor_vo
