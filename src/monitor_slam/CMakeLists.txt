@@ -9,7 +9,7 @@ find_package(mrpt-graphslam QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES monitor_slam
+  LIBRARIES monitor_slam monitor_slam_loop_closure
   CATKIN_DEPENDS monitor_common
   DEPENDS EIGEN3
 )
@@ -25,8 +25,22 @@ add_library(monitor_slam
 )
 target_link_libraries(monitor_slam PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen PRIVATE Ceres::ceres)
 
+# Appearance loop closure: OpenCV stays in these sources.
+add_library(monitor_slam_loop_closure
+  src/vocabulary.cc
+  src/loop_closure.cc
+  src/image_sequence.cc
+  src/synthetic_images.cc
+)
+target_link_libraries(monitor_slam_loop_closure PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS})
+target_include_directories(monitor_slam_loop_closure PUBLIC ${OpenCV_INCLUDE_DIRS})
+
 add_executable(pose_graph_optimize src/pose_graph_optimize_main.cc)
 target_link_libraries(pose_graph_optimize monitor_slam)
+add_executable(loop_closure_offline src/loop_closure_offline_main.cc)
+target_link_libraries(loop_closure_offline monitor_slam_loop_closure)
+add_executable(bench_loop_closure src/bench_loop_closure_main.cc)
+target_link_libraries(bench_loop_closure monitor_slam_loop_closure)
 
 # Reference comparison against MRPT's sparse Levenberg-Marquardt, in the same process.
 if(mrpt-graphslam_FOUND)
@@ -34,7 +48,7 @@ if(mrpt-graphslam_FOUND)
   target_link_libraries(bench_pose_graph monitor_slam mrpt::graphslam)
 endif()
 
-install(TARGETS monitor_slam pose_graph_optimize
+install(TARGETS monitor_slam monitor_slam_loop_closure pose_graph_optimize loop_closure_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -45,8 +59,12 @@ if(CATKIN_ENABLE_TESTING)
     test/graph_io_test.cc
     test/pose_graph_optimizer_test.cc
     test/params_files_test.cc
+    test/vocabulary_test.cc
+    test/loop_closure_test.cc
+    test/tools_test.cc
   )
-  target_link_libraries(monitor_slam_test monitor_slam Ceres::ceres)
+  target_link_libraries(monitor_slam_test monitor_slam monitor_slam_loop_closure Ceres::ceres)
+  add_dependencies(monitor_slam_test pose_graph_optimize loop_closure_offline)
   target_compile_definitions(monitor_slam_test PRIVATE
     MONITOR_PARAMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../params"
     MONITOR_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}")

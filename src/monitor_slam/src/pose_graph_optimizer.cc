@@ -1,5 +1,6 @@
 #include "monitor_slam/pose_graph_optimizer.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -267,8 +268,13 @@ void RunStages(const PoseGraphOptions& o, const std::vector<std::pair<int, int>>
         add_edge(&problem, k, nullptr, nullptr);
       }
     }
+    // The robust stages only have to decide inliers: looser tolerances than the final stage.
+    ceres::Solver::Options stage_options = solver_options;
+    stage_options.function_tolerance = std::max(1e-6, o.function_tolerance);
+    stage_options.gradient_tolerance = std::max(1e-6, o.gradient_tolerance);
+    stage_options.parameter_tolerance = std::max(1e-6, o.parameter_tolerance);
     ceres::Solver::Summary summary;
-    ceres::Solve(solver_options, &problem, &summary);
+    ceres::Solve(stage_options, &problem, &summary);
     Accumulate(summary, result);
   };
   if (robust) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "monitor_common/options.h"
+#include "monitor_slam/loop_closure.h"
 #include "monitor_slam/pose_graph_optimizer.h"
 
 namespace monitor_slam {
@@ -34,6 +35,14 @@ void ExpectFileListsEveryKey(const std::string& file) {
 
 TEST(ParamsFilesTest, PoseGraphYaml) {
   ExpectFileListsEveryKey<PoseGraphOptions>("pose_graph.yaml");
+}
+
+TEST(ParamsFilesTest, LoopClosureYaml) {
+  ExpectFileListsEveryKey<LoopClosureOptions>("loop_closure.yaml");
+  const auto loaded = monitor_common::OptionsFromYamlFile<LoopClosureOptions>(
+      std::string(MONITOR_PARAMS_DIR) + "/loop_closure.yaml");
+  EXPECT_EQ(monitor_common::OptionsToYaml(loaded),
+            monitor_common::OptionsToYaml(LoopClosureOptions()));
 }
 
 TEST(ParamsFilesTest, PoseGraphDefaultsMatchStruct) {

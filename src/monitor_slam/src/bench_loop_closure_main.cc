@@ -1,0 +1,104 @@
+// bench_loop_closure [--keyframes N] [--revisit-every K]
+// 1. Accuracy on a synthetic corridor: N frames along a textured wall (80 px steps), then every
+//    frame of the first half re-visited (perspective warp, gain, noise): recall at 100 % precision
+//    of the accepted loop closures, and precision/recall of the raw best hypothesis per score
+//    threshold.
+// 2. Time per keyframe with N keyframes in memory: detection (quantization, scoring, temporal
+//    filter, verification) and ORB extraction, at the start and at the end of the run.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "monitor_slam/loop_closure.h"
+#include "monitor_slam/synthetic_images.h"
+
+int main(int argc, char** argv) {
+  int n = 2000;
+  int revisits = 200;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string arg = argv[i];
+    if (arg == "--keyframes") {
+      n = std::stoi(argv[i + 1]);
+    } else if (arg == "--revisits") {
+      revisits = std::stoi(argv[i + 1]);
+    } else {
+      std::fprintf(stderr, "usage: bench_loop_closure [--keyframes N] [--revisits R]\n");
+      return 2;
+    }
+  }
+  monitor_slam::LoopClosureOptions options;
+  monitor_slam::LoopClosureDetector detector(options);
+  monitor_slam::CorridorOptions corridor;
+  const int forward = n - revisits;
+  // Revisits: frames start..start+revisits-1 of the first pass.
+  const int start = forward / 4;
+  struct Row {
+    int truth;
+    monitor_slam::KeyframeResult result;
+  };
+  std::vector<Row> rows;
+  std::vector<double> detect_ms, feature_ms;
+  for (int i = 0; i < n; ++i) {
+    cv::Mat image;
+    int truth = -1;
+    if (i < forward) {
+      image = monitor_slam::CorridorFrame(corridor, i * 80);
+    } else {
+      truth = start + (i - forward);
+      image = monitor_slam::Revisit(monitor_slam::CorridorFrame(corridor, truth * 80), 1000 + i);
+    }
+    monitor_slam::KeyframeResult r = detector.Process(image);
+    detect_ms.push_back(1e3 * r.detection_time_s);
+    feature_ms.push_back(1e3 * r.feature_time_s);
+    rows.push_back({truth, std::move(r)});
+  }
+  int tp = 0, fp = 0, positives = 0;
+  for (const Row& row : rows) {
+    positives += row.truth >= 0;
+    for (const auto& h : row.result.hypotheses) {
+      if (!h.accepted) continue;
+      (row.truth >= 0 && std::abs(h.match - row.truth) <= 1 ? tp : fp)++;
+    }
+  }
+  std::printf(
+      "synthetic corridor: %d keyframes, %d re-visits (warp <= 20 px, gain +-10 %%, noise 4)\n", n,
+      positives);
+  std::printf("accepted: %d true, %d false -> precision %.3f, recall %.3f\n", tp, fp,
+              tp + fp ? static_cast<double>(tp) / (tp + fp) : 1.0,
+              positives ? static_cast<double>(tp) / positives : 0.0);
+  // Best hypothesis per query, thresholded on the score alone (no filter, no verification).
+  double best_recall_at_full_precision = 0.0, at_threshold = 0.0;
+  for (double t = 0.0; t <= 1.0; t += 0.01) {
+    int t_tp = 0, t_fp = 0;
+    for (const Row& row : rows) {
+      if (row.result.hypotheses.empty() || row.result.hypotheses[0].score < t) continue;
+      const int m = row.result.hypotheses[0].match;
+      (row.truth >= 0 && std::abs(m - row.truth) <= 1 ? t_tp : t_fp)++;
+    }
+    if (t_fp == 0 && t_tp > best_recall_at_full_precision * positives) {
+      best_recall_at_full_precision = static_cast<double>(t_tp) / positives;
+      at_threshold = t;
+    }
+  }
+  std::printf("score only (best hypothesis): recall at 100 %% precision %.3f (threshold %.2f)\n",
+              best_recall_at_full_precision, at_threshold);
+  auto stats = [](std::vector<double> v, size_t from, size_t to, const char* name) {
+    std::vector<double> s(v.begin() + from, v.begin() + to);
+    std::sort(s.begin(), s.end());
+    double mean = 0;
+    for (double x : s) mean += x;
+    mean /= s.size();
+    std::printf("%s keyframes %zu..%zu: mean %.2f ms, median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+                name, from, to - 1, mean, s[s.size() / 2], s[s.size() * 95 / 100], s.back());
+  };
+  const size_t w = std::min<size_t>(100, n / 4);
+  stats(detect_ms, 0, w, "detection");
+  stats(detect_ms, n - w, n, "detection");
+  stats(feature_ms, n - w, n, "ORB extraction");
+  std::printf("working memory %zu keyframes, vocabulary %zu words (%zu active)\n",
+              detector.working_memory_size(), detector.vocabulary().num_words(),
+              detector.vocabulary().num_active_words());
+  return 0;
+}

@@ -1,0 +1,144 @@
+#include "monitor_slam/loop_closure.h"
+
+#include <gtest/gtest.h>
+
+#include "monitor_slam/image_sequence.h"
+#include "monitor_slam/synthetic_images.h"
+
+namespace monitor_slam {
+namespace {
+
+// 30 frames along a textured wall (80 px steps, 640 px frames), then frames 5..16 re-visited with
+// perspective warps, gain changes and noise.
+struct Sequence {
+  std::vector<cv::Mat> images;
+  std::vector<int> truth;  // per frame: the revisited frame, or -1
+};
+
+Sequence MakeSequence(const CorridorOptions& corridor) {
+  Sequence s;
+  for (int i = 0; i < 30; ++i) {
+    s.images.push_back(CorridorFrame(corridor, i * 80));
+    s.truth.push_back(-1);
+  }
+  for (int i = 5; i <= 16; ++i) {
+    s.images.push_back(Revisit(s.images[i], 100 + i));
+    s.truth.push_back(i);
+  }
+  return s;
+}
+
+TEST(LoopClosureTest, KnownLoopIsFoundAndVerifiedWithoutFalseAcceptance) {
+  const Sequence s = MakeSequence(CorridorOptions());
+  LoopClosureDetector detector{LoopClosureOptions()};
+  int accepted_true = 0, accepted_false = 0, revisits = 0;
+  for (size_t i = 0; i < s.images.size(); ++i) {
+    const KeyframeResult r = detector.Process(s.images[i]);
+    EXPECT_EQ(r.index, static_cast<int>(i));
+    for (size_t k = 1; k < r.hypotheses.size(); ++k) {
+      EXPECT_GE(r.hypotheses[k - 1].score, r.hypotheses[k].score);  // best first
+    }
+    for (const auto& h : r.hypotheses) {
+      EXPECT_LE(h.match, static_cast<int>(i) - LoopClosureOptions().recent_exclusion);
+      if (!h.accepted) continue;
+      EXPECT_GE(h.inliers, LoopClosureOptions().min_inliers);
+      if (s.truth[i] >= 0 && std::abs(h.match - s.truth[i]) <= 1) {
+        ++accepted_true;
+      } else {
+        ++accepted_false;
+      }
+    }
+    if (s.truth[i] >= 0) {
+      ++revisits;
+      ASSERT_FALSE(r.hypotheses.empty()) << "frame " << i;
+      EXPECT_NEAR(r.hypotheses[0].match, s.truth[i], 1) << "frame " << i;
+    }
+  }
+  EXPECT_EQ(accepted_false, 0);
+  // The first revisit cannot pass the temporal filter (nothing before it agrees).
+  EXPECT_GE(accepted_true, revisits - 2);
+}
+
+TEST(LoopClosureTest, SingleAliasedViewIsRejectedByTemporalConsistency) {
+  // One frame identical to an earlier one, surrounded by frames of another place: the appearance
+  // score is high and geometry verifies, but no neighbour agrees.
+  LoopClosureDetector detector{LoopClosureOptions()};
+  CorridorOptions a, b;
+  b.world_seed = 77;
+  std::vector<cv::Mat> images;
+  for (int i = 0; i < 15; ++i) images.push_back(CorridorFrame(a, i * 80));
+  for (int i = 0; i < 15; ++i) images.push_back(CorridorFrame(b, i * 80));
+  images[22] = Revisit(images[3], 5);
+  for (size_t i = 0; i < images.size(); ++i) {
+    const KeyframeResult r = detector.Process(images[i]);
+    if (i == 22) {
+      ASSERT_FALSE(r.hypotheses.empty());
+      EXPECT_NEAR(r.hypotheses[0].match, 3, 1);
+      EXPECT_GT(r.hypotheses[0].score, 0.2);
+    }
+    for (const auto& h : r.hypotheses) EXPECT_FALSE(h.accepted) << i << " -> " << h.match;
+  }
+}
+
+TEST(LoopClosureTest, WorkingMemoryIsBoundedAndRetrievalWorks) {
+  LoopClosureOptions o;
+  o.working_memory_size = 12;
+  o.recent_exclusion = 3;
+  LoopClosureDetector detector(o);
+  CorridorOptions c;
+  std::vector<cv::Mat> images;
+  for (int i = 0; i < 40; ++i) images.push_back(CorridorFrame(c, i * 80));
+  for (size_t i = 0; i < images.size(); ++i) {
+    detector.Process(images[i]);
+    EXPECT_LE(detector.working_memory_size(), 12u);
+  }
+  EXPECT_EQ(detector.num_keyframes(), 40u);
+  // Frames 0..20 are in long-term memory: a re-visit of frame 2 is not found...
+  KeyframeResult r = detector.Process(Revisit(images[2], 1));
+  for (const auto& h : r.hypotheses) EXPECT_GT(h.match, 20);
+  const size_t active_before = detector.vocabulary().num_active_words();
+  EXPECT_LT(active_before, detector.vocabulary().num_words());  // LTM words left the tables
+}
+
+TEST(LoopClosureTest, PnpVerificationWithDepth) {
+  LoopClosureOptions o;
+  o.fx = o.fy = 500.0;
+  o.cx = 320.0;
+  o.cy = 240.0;
+  o.temporal_consistency = 0;
+  LoopClosureDetector detector(o);
+  CorridorOptions c;
+  // A flat wall 2 m in front of the camera: depth 2 m everywhere (raw 10000 at scale 5000).
+  const cv::Mat depth(480, 640, CV_16U, cv::Scalar(10000));
+  std::vector<cv::Mat> images;
+  for (int i = 0; i < 14; ++i) images.push_back(CorridorFrame(c, i * 80));
+  for (const auto& im : images) detector.Process(im, depth);
+  const KeyframeResult r = detector.Process(Revisit(images[1], 3, 6.0), depth);
+  ASSERT_FALSE(r.hypotheses.empty());
+  EXPECT_EQ(r.hypotheses[0].match, 1);
+  EXPECT_TRUE(r.hypotheses[0].accepted);
+  EXPECT_GE(r.hypotheses[0].inliers, o.min_inliers);
+}
+
+TEST(LoopClosureTest, OptionsAreValidated) {
+  LoopClosureOptions o;
+  o.min_score = 2.0;
+  EXPECT_THROW(LoopClosureDetector{o}, std::invalid_argument);
+  o = LoopClosureOptions();
+  o.fx = 500.0;
+  EXPECT_NE(o.Validate(), "");
+}
+
+TEST(ImageSequenceTest, NaturalOrder) {
+  EXPECT_TRUE(NaturalLess("2.jpg", "10.jpg"));
+  EXPECT_FALSE(NaturalLess("10.jpg", "2.jpg"));
+  EXPECT_TRUE(NaturalLess("img9.png", "img10.png"));
+  EXPECT_TRUE(NaturalLess("a.png", "b.png"));
+  EXPECT_TRUE(NaturalLess("1.png", "1a.png"));
+  EXPECT_TRUE(NaturalLess("frame_2_b", "frame_10_a"));
+  EXPECT_TRUE(NaturalLess("99999999999999999999.png", "100000000000000000000.png"));
+  EXPECT_FALSE(NaturalLess("5.png", "5.png"));
+}
+
+}  // namespace
+}  // namespace monitor_slam

@@ -1,0 +1,145 @@
+// The offline tools as the evaluation calls them: exit codes, messages, outputs.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "monitor_slam/graph_io.h"
+#include "monitor_slam/synthetic_images.h"
+
+namespace monitor_slam {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int code;
+  std::string out, err;
+};
+
+ToolRun RunTool(const std::string& tool, const std::string& args) {
+  const std::string dir = testing::TempDir();
+  const std::string out = dir + "/tool_stdout", err = dir + "/tool_stderr";
+  const std::string command =
+      std::string(MONITOR_TOOL_DIR) + "/" + tool + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(command.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(PoseGraphOptimizeToolTest, OptimizesAndWritesG2o) {
+  // A triangle with a loop closure; TORO input, g2o output.
+  const std::string in = Write("tri.graph",
+                               "VERTEX2 0 0 0 0\nVERTEX2 1 1.2 0 0\nVERTEX2 2 1.1 1.1 1.5\n"
+                               "EDGE2 0 1 1 0 0 100 0 100 100 0 0\n"
+                               "EDGE2 1 2 0 1 1.5708 100 0 100 100 0 0\n"
+                               "EDGE2 0 2 1 1 1.5708 100 0 100 100 0 0\n");
+  const std::string out = testing::TempDir() + "/tri_out.g2o";
+  const ToolRun r = RunTool("pose_graph_optimize", "--in " + in + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("initial chi2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("final chi2"), std::string::npos) << r.out;
+  const PoseGraph g = ReadPoseGraph(out);
+  EXPECT_NEAR(g.g2.nodes.at(1).x, 1.0, 1e-4);
+  EXPECT_NEAR(g.g2.nodes.at(2).y, 1.0, 1e-4);
+  EXPECT_LT(Chi2(g), 1e-6);
+}
+
+TEST(PoseGraphOptimizeToolTest, ErrorsAndUsage) {
+  const std::string bad = Write("bad.g2o", "VERTEX_SE2 0 0 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0\n");
+  const std::string out = testing::TempDir() + "/never.g2o";
+  std::remove(out.c_str());
+  ToolRun r = RunTool("pose_graph_optimize", "--in " + bad + " --out " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "pose_graph_optimize: " + bad + ":2: EDGE_SE2 needs 11 values, found 10\n");
+  EXPECT_FALSE(fs::exists(out));
+  const std::string missing =
+      Write("missing.g2o", "VERTEX_SE2 0 0 0 0\nEDGE_SE2 0 4 1 0 0 1 0 0 1 0 1\n");
+  r = RunTool("pose_graph_optimize", "--in " + missing + " --out " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(missing + ":2: edge 0 -> 4 links to missing vertex 4"), std::string::npos)
+      << r.err;
+  r = RunTool("pose_graph_optimize", "--in " + bad);
+  EXPECT_EQ(r.code, 2);
+  r = RunTool("pose_graph_optimize", "--in " + bad + " --out " + out + " --bogus 1");
+  EXPECT_EQ(r.code, 2);
+  const std::string params = Write("bad_params.yaml", "robust: huber\n");
+  r = RunTool("pose_graph_optimize", "--in " + missing + " --out " + out + " --params " + params);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("robust"), std::string::npos) << r.err;
+}
+
+TEST(LoopClosureOfflineToolTest, NaturalOrderAndCsv) {
+  const fs::path dir = fs::path(testing::TempDir()) / "lc_images";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  CorridorOptions corridor;
+  std::vector<cv::Mat> frames;
+  for (int i = 0; i < 24; ++i) frames.push_back(CorridorFrame(corridor, i * 80));
+  for (int i = 2; i <= 9; ++i) frames.push_back(Revisit(frames[i], 50 + i));
+  // Names whose lexicographic order differs from the natural one.
+  for (size_t i = 0; i < frames.size(); ++i) {
+    cv::imwrite((dir / (std::to_string(i) + ".png")).string(), frames[i]);
+  }
+  std::ofstream(dir / "notes.txt") << "not an image\n";
+  const std::string out = testing::TempDir() + "/loops.csv";
+  const ToolRun r = RunTool("loop_closure_offline", "--images " + dir.string() + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("32 images"), std::string::npos) << r.out;
+  std::ifstream csv(out);
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "query,match,score,accepted");
+  int accepted_true = 0, accepted_false = 0, last_query = -1;
+  double last_score = 2.0;
+  while (std::getline(csv, line)) {
+    int q, m, a;
+    double s;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%d", &q, &m, &s, &a), 4) << line;
+    EXPECT_LT(m, q);
+    if (q == last_query) {
+      EXPECT_LE(s, last_score);  // best first per query
+    }
+    last_query = q;
+    last_score = s;
+    if (a == 1) (q >= 24 && std::abs(m - (q - 22)) <= 1 ? accepted_true : accepted_false)++;
+  }
+  EXPECT_EQ(accepted_false, 0);
+  EXPECT_GE(accepted_true, 5);
+}
+
+TEST(LoopClosureOfflineToolTest, Errors) {
+  const fs::path empty = fs::path(testing::TempDir()) / "lc_empty";
+  fs::create_directories(empty);
+  ToolRun r = RunTool("loop_closure_offline", "--images " + empty.string() + " --out /tmp/x.csv");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "loop_closure_offline: " + empty.string() + ": no image files\n");
+  const fs::path broken = fs::path(testing::TempDir()) / "lc_broken";
+  fs::create_directories(broken);
+  std::ofstream(broken / "1.jpg") << "not a jpeg";
+  r = RunTool("loop_closure_offline", "--images " + broken.string() + " --out /tmp/x.csv");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("1.jpg: cannot read image"), std::string::npos) << r.err;
+  r = RunTool("loop_closure_offline", "--images " + broken.string());
+  EXPECT_EQ(r.code, 2);
+}
+
+}  // namespace
+}  // namespace monitor_slam
