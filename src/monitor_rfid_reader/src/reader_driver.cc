@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 
 #include "monitor_rfid_reader/http_client.h"
 #include "monitor_rfid_reader/preset.h"
@@ -94,14 +95,30 @@ void ReaderDriver::Flush(bool force) {
       now - pending_since_s_ < options_.batch_period_s) {
     return;
   }
-  const auto n = static_cast<std::uint64_t>(pending_.size());
-  std::vector<TagRead> batch;
-  batch.swap(pending_);
-  sink_(std::move(batch));
-  pending_.reserve(static_cast<size_t>(options_.max_batch_size));
+  // One stream chunk may complete more reads than max_batch_size: hand them over in pieces.
+  const auto max = static_cast<size_t>(options_.max_batch_size);
+  std::uint64_t batches = 0, largest = 0;
+  if (pending_.size() <= max) {
+    largest = pending_.size();
+    std::vector<TagRead> batch;
+    batch.swap(pending_);
+    sink_(std::move(batch));
+    batches = 1;
+  } else {
+    for (size_t begin = 0; begin < pending_.size(); begin += max) {
+      const size_t end = std::min(pending_.size(), begin + max);
+      std::vector<TagRead> batch(std::make_move_iterator(pending_.begin() + begin),
+                                 std::make_move_iterator(pending_.begin() + end));
+      largest = std::max<std::uint64_t>(largest, batch.size());
+      sink_(std::move(batch));
+      ++batches;
+    }
+    pending_.clear();
+  }
+  pending_.reserve(max);
   std::lock_guard<std::mutex> lock(status_mutex_);
-  ++status_.batches;
-  status_.max_batch = std::max(status_.max_batch, n);
+  status_.batches += batches;
+  status_.max_batch = std::max(status_.max_batch, largest);
   status_.counters = processor_.counters();
   status_.clock = processor_.clock();
 }

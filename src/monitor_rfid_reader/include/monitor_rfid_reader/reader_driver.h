@@ -38,7 +38,7 @@ struct DriverStatus {
   std::uint64_t failures = 0;        // failed attempts and lost streams
   std::uint64_t auth_failures = 0;   // HTTP 401 answers
   std::uint64_t batches = 0;         // sink calls
-  std::uint64_t max_batch = 0;       // largest batch handed over (queue growth shows here)
+  std::uint64_t max_batch = 0;       // largest batch handed over (<= max_batch_size)
   double backoff_s = 0.0;            // current wait before the next attempt [s]
   std::string last_error;            // one line
 };
