@@ -27,8 +27,10 @@ target_link_libraries(monitor_common PUBLIC Eigen3::Eigen yaml-cpp)
 
 add_executable(generate_urdf src/generate_urdf_main.cc)
 target_link_libraries(generate_urdf monitor_common)
+add_executable(antenna_poses src/antenna_poses_main.cc)
+target_link_libraries(antenna_poses monitor_common)
 
-install(TARGETS monitor_common generate_urdf
+install(TARGETS monitor_common generate_urdf antenna_poses
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

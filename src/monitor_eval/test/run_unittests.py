@@ -54,8 +54,8 @@ class _Result(unittest.TextTestResult):
         self._record(test, 'failure', 'unexpected success')
 
 
-def write_junit(path, records, elapsed):
-    suite = ET.Element('testsuite', name='monitor_eval', tests=str(len(records)),
+def write_junit(path, records, elapsed, suite_name='monitor_eval'):
+    suite = ET.Element('testsuite', name=suite_name, tests=str(len(records)),
                        failures=str(sum(1 for r in records if r[1] == 'failure')),
                        errors=str(sum(1 for r in records if r[1] == 'error')),
                        skipped=str(sum(1 for r in records if r[1] == 'skipped')),
@@ -80,12 +80,18 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument('--xml', help='JUnit XML output file')
     parser.add_argument('--pattern', default='test_*.py')
+    parser.add_argument('--dir', default=HERE, help='folder of the test modules (default: this one)')
+    parser.add_argument('--suite', default='monitor_eval', help='test suite name in the XML')
     args = parser.parse_args()
-    suite = unittest.defaultTestLoader.discover(HERE, pattern=args.pattern, top_level_dir=HERE)
+    test_dir = os.path.realpath(args.dir)
+    sys.path.insert(0, test_dir)
+    sys.path.insert(0, os.path.join(os.path.dirname(test_dir), 'src'))  # the tested package
+    suite = unittest.defaultTestLoader.discover(test_dir, pattern=args.pattern,
+                                                top_level_dir=test_dir)
     start = time.time()
     result = unittest.TextTestRunner(resultclass=_Result, verbosity=2).run(suite)
     if args.xml:
-        write_junit(args.xml, result.records, time.time() - start)
+        write_junit(args.xml, result.records, time.time() - start, args.suite)
     return 0 if result.wasSuccessful() else 1
 
 

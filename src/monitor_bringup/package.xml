@@ -1,0 +1,16 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>monitor_bringup</name>
+  <version>0.1.0</version>
+  <description>
+    The main job of the MONITOR stack: a simulated inventory round run end to end (simulator,
+    localization, SARFID, evaluation report), and the glue between the offline tools.
+  </description>
+  <maintainer email="dev@monitor-robotics.example">MONITOR developers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>monitor_eval</exec_depend>
+  <exec_depend>monitor_sim</exec_depend>
+  <exec_depend>monitor_amcl</exec_depend>
+  <exec_depend>monitor_sarfid</exec_depend>
+</package>
