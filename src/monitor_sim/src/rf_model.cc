@@ -37,6 +37,7 @@ std::string RfOptions::Validate() const {
   }
   return c.Positive("channel_dwell_s", channel_dwell_s)
       .InRange("interrogation_s", interrogation_s, 1e-4, 1.0)
+      .InRange("session_persistence_s", session_persistence_s, 0.0, 60.0)
       .InRange("singulation_probability", singulation_probability, 0.0, 1.0)
       .InRange("max_reads_per_interrogation", max_reads_per_interrogation, 1, 100)
       .InRange("tx_power_dbm", tx_power_dbm, -10.0, 36.0)
@@ -144,6 +145,7 @@ ReaderModel::ReaderModel(const World& world, const RfOptions& options, unsigned 
     }
     loss += options_.metal_loss_db * std::max(0.0, 1.0 - rail / options_.metal_near_m);
     tag_static_loss_db_.push_back(loss);
+    quiet_until_s_.push_back(-1.0);
   }
 }
 
@@ -182,14 +184,15 @@ Link ReaderModel::ComputeLink(int tag_index, const Eigen::Isometry3d& T_world_an
       add_path({p.x(), 2 * Y - p.y(), p.z()}, {a.x(), 2 * Y - a.y(), a.z()}, gw);
     }
   }
-  link.tag_loss_db = tag_static_loss_db_[tag_index] +
-                     options_.clothing_loss_db_per_m * world_.LengthInside(a, p, ObjectKind::kRack);
+  const double path_loss_db =
+      options_.clothing_loss_db_per_m * world_.LengthInside(a, p, ObjectKind::kRack);
+  link.tag_loss_db = tag_static_loss_db_[tag_index] + path_loss_db;
   const double g_db = 20.0 * std::log10(std::max(std::abs(g), 1e-30));
   link.tag_power_dbm = options_.tx_power_dbm - options_.cable_loss_db + g_db -
                        options_.polarization_loss_db - link.tag_loss_db;
   link.rx_power_dbm = options_.tx_power_dbm - 2.0 * options_.cable_loss_db + 2.0 * g_db -
-                      2.0 * options_.polarization_loss_db - 2.0 * link.tag_loss_db -
-                      options_.backscatter_loss_db;
+                      2.0 * options_.polarization_loss_db - tag_static_loss_db_[tag_index] -
+                      2.0 * path_loss_db - options_.backscatter_loss_db;
   link.channel_phase_rad = Wrap2Pi(-std::arg(g * g));
   return link;
 }
@@ -236,6 +239,7 @@ void ReaderModel::Interrogate(long long k, const AntennaPoseFn& pose, std::vecto
   std::normal_distribution<double> n01(0.0, 1.0);
   std::vector<int> answered;
   for (size_t i = 0; i < tags.size(); ++i) {
+    if (quiet_until_s_[i] > t0) continue;
     if ((tags[i].position_m - T_mid.translation()).norm() > options_.max_range_m) continue;
     const Link link = ComputeLink(static_cast<int>(i), T_mid, f);
     const double p =
@@ -273,6 +277,7 @@ void ReaderModel::Interrogate(long long k, const AntennaPoseFn& pose, std::vecto
     r.doppler_hz =
         -2.0 * (d_plus - d_minus) / (2.0 * h) / lambda + options_.doppler_noise_hz * n01(rng_);
     r.reader_timestamp_us = ReaderTimestampUs(r.t_s);
+    quiet_until_s_[tag] = r.t_s + options_.session_persistence_s * (0.5 + u01(rng_));
     reads->push_back(r);
   }
 }

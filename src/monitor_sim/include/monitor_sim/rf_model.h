@@ -3,24 +3,28 @@
 // Timing: the reader runs back-to-back interrogations of `interrogation_s` (about 10 ms), each on
 // one antenna (ports cycled 1, 2, 3, 4, 1, ...) and on the current channel; the channel hops every
 // `channel_dwell_s` through a seeded permutation of the four ETSI channels (a new permutation each
-// cycle). Gen2 singulation: each tag that answered is read with probability
-// `singulation_probability`, at most `max_reads_per_interrogation` reads (the link rate limit),
-// spread evenly over the interrogation time.
+// cycle). Gen2 session flags (Session 1 style): a tag that was read keeps quiet for a persistence
+// time drawn uniformly in [0.5, 1.5] x `session_persistence_s`, whatever antenna reads next, so a
+// run reads more when more tags are powered. Singulation: each tag that answered is read with
+// probability `singulation_probability`, at most `max_reads_per_interrogation` reads (the link
+// rate limit), spread evenly over the interrogation time.
 //
 // Link budget per tag and antenna (one-way complex channel g, summed over paths p: the direct path
 // and image sources in the floor and the four room walls):
-//   g = sum_p Gamma_p sqrt(G_ant(theta_p) G_tag(psi_p)) lambda / (4 pi d_p) exp(-j 2 pi d_p /
-//   lambda) P_tag = P_tx - L_cable + 20 log10|g| - L_pol - L_tag          (power reaching the chip)
-//   P_rx  = P_tx - 2 L_cable + 40 log10|g| - 2 L_pol - 2 L_tag - L_backscatter
+//   g     = sum_p Gamma_p sqrt(G_ant(theta_p) G_tag(psi_p)) lambda / (4 pi d_p) exp(-j 2 pi d_p /
+//   lambda) P_tag = P_tx - L_cable + 20 log10|g| - L_pol - L_path - L_mount      (power reaching
+//   the chip) P_rx  = P_tx - 2 L_cable + 40 log10|g| - 2 L_pol - 2 L_path - L_mount - L_backscatter
 //   phase = (-arg(g^2) + phi0(antenna, channel) + phi_tag + noise) mod 2 pi
 // With the direct path only, -arg(g^2) = 4 pi d / lambda. G_ant: cos^q pattern with the given gain
 // and HPBW, back lobe at -front_to_back; G_tag: half-wave dipole sin^2(psi) (psi from the dipole
-// axis) floored at tag_pattern_floor_db; L_pol: circular antenna to linear tag. L_tag: clothing
-// (dB per metre of the direct ray inside racks), mounting on a product or garment, detuning near
-// the metal rail of a rack, coupling with tags closer than lambda/4. A tag answers with probability
-// logistic((P_tag - S_tag) / fade_std_db) (S_tag: per-tag sensitivity) times logistic((P_rx -
-// S_reader) / 1 dB). Reported values: phase quantized to 4096 steps, RSSI in 0.5 dB steps, Doppler
-// -2 v_r / lambda + noise, the reader's own microsecond clock (offset and drift).
+// axis) floored at tag_pattern_floor_db; L_pol: circular antenna to linear tag. L_path: clothing,
+// dB per metre of the direct ray inside racks, on both ways. L_mount (a chip mismatch, counted
+// once on the way back): mounting on a product or a garment (per-tag random), detuning near the
+// metal rail of a rack, coupling with tags closer than lambda/4. A tag answers with probability
+// logistic((P_tag - S_tag) / fade_std_db) (S_tag: per-tag sensitivity) times
+// logistic((P_rx - S_reader) / 1 dB). Reported values: phase quantized to 4096 steps, RSSI in
+// 0.5 dB steps, Doppler -2 v_r / lambda + noise, the reader's own microsecond clock (offset,
+// drift).
 //
 // Deterministic given the seed. Not thread-safe (owns its RNG).
 #ifndef MONITOR_SIM_RF_MODEL_H_
@@ -48,8 +52,9 @@ struct RfOptions {
   double channel_dwell_s = 0.4;              // time on one channel before hopping [s]
   double interrogation_s = 0.010;            // one antenna interrogation [s]
   std::vector<double> ports = {1, 2, 3, 4};  // antenna ports multiplexed, in order
-  double singulation_probability = 0.1;      // chance an answering tag is read in one interrogation
-  int max_reads_per_interrogation = 3;       // reads per interrogation at most (Gen2 link rate)
+  double session_persistence_s = 0.7;        // mean quiet time of a tag after a read [s]
+  double singulation_probability = 0.5;      // chance an answering tag is read in one interrogation
+  int max_reads_per_interrogation = 4;       // reads per interrogation at most (Gen2 link rate)
   double tx_power_dbm = 31.5;                // reader conducted transmit power [dBm]
   double cable_loss_db = 1.5;                // per direction [dB]
   double antenna_gain_dbic = 5.5;            // boresight gain [dBic]
@@ -60,16 +65,16 @@ struct RfOptions {
   double polarization_loss_db = 3.0;         // circular antenna to linear tag [dB]
   double tag_sensitivity_dbm = -21.0;        // mean chip read sensitivity [dBm]
   double tag_sensitivity_std_db = 1.0;       // chip-to-chip spread of the sensitivity [dB]
-  double fade_std_db = 1.5;                  // softness of the read threshold (fast fading) [dB]
-  double reader_sensitivity_dbm = -84.0;     // reader receive sensitivity [dBm]
+  double fade_std_db = 3.0;                  // softness of the read threshold (fast fading) [dB]
+  double reader_sensitivity_dbm = -88.0;     // reader receive sensitivity [dBm]
   double backscatter_loss_db = 5.0;          // tag modulation loss [dB]
   double floor_reflection = 0.45;            // floor amplitude reflection coefficient (sign -)
   double wall_reflection = 0.30;             // wall amplitude reflection coefficient (sign -)
   double clothing_loss_db_per_m = 25.0;      // along the direct ray inside a rack of clothes [dB/m]
   double metal_loss_db = 6.0;                // detuning of a tag at the metal rail [dB]
   double metal_near_m = 0.15;                // detuning fades out linearly at this distance [m]
-  double shelf_mount_loss_db = 6.0;          // mean loss of a tag on a product box (detuning) [dB]
-  double clothing_mount_loss_db = 2.0;       // mean loss of a tag on a garment [dB]
+  double shelf_mount_loss_db = 16.0;         // mean loss of a tag on a product box (detuning) [dB]
+  double clothing_mount_loss_db = 10.0;      // mean loss of a tag on a garment [dB]
   double mount_loss_std_db = 2.5;            // tag-to-tag spread of the mounting loss [dB]
   double coupling_loss_db = 0.7;             // per neighbour tag closer than lambda/4 [dB]
   double coupling_max_db = 4.0;              // cap of the coupling loss [dB]
@@ -87,6 +92,7 @@ struct RfOptions {
     v("channel_dwell_s", channel_dwell_s);
     v("interrogation_s", interrogation_s);
     v("ports", ports);
+    v("session_persistence_s", session_persistence_s);
     v("singulation_probability", singulation_probability);
     v("max_reads_per_interrogation", max_reads_per_interrogation);
     v("tx_power_dbm", tx_power_dbm);
@@ -157,7 +163,7 @@ struct Link {
   double tag_power_dbm = -1e9;     // P_tag (after tag losses)
   double rx_power_dbm = -1e9;      // P_rx
   double channel_phase_rad = 0.0;  // -arg(g^2) in [0, 2 pi): the geometric + multipath phase
-  double tag_loss_db = 0.0;        // L_tag
+  double tag_loss_db = 0.0;        // L_path + L_mount
 };
 
 // Antenna pose in the world at a sim time (phase centre, +x boresight).
@@ -190,7 +196,9 @@ class ReaderModel {
   std::vector<double> phi0_rad_;       // [port - 1][channel]
   std::vector<double> tag_phase_rad_;  // per tag
   std::vector<double> tag_sensitivity_dbm_;
-  std::vector<double> tag_static_loss_db_;  // mounting + metal + coupling
+  std::vector<double> tag_static_loss_db_;
+  std::vector<double> quiet_until_s_;  // session flag: the tag does not answer before this time  //
+                                       // mounting + metal + coupling
 };
 
 }  // namespace monitor_sim
