@@ -93,6 +93,8 @@ HttpResult HttpClient::Request(const std::string& method, const std::string& pat
   curl_slist* headers = nullptr;
   headers = curl_slist_append(headers, "Content-Type: application/json");
   headers = curl_slist_append(headers, "Accept: application/json");
+  // No "Expect: 100-continue" round trip for bodies over 1 KiB (a preset with many antennas).
+  headers = curl_slist_append(headers, "Expect:");
   curl_easy_setopt(c, CURLOPT_HTTPHEADER, headers);
   curl_easy_setopt(c, CURLOPT_CUSTOMREQUEST, method.c_str());
   if (method != "GET") {

@@ -194,7 +194,14 @@ void ReaderEmulator::Serve(int fd) {
       std::string value = line.substr(colon + 1);
       value.erase(0, value.find_first_not_of(' '));
       if (name == "authorization") auth = value;
-      if (name == "content-length") content_length = std::stoul(value);
+      if (name == "content-length") {
+        try {
+          content_length = std::stoul(value);
+        } catch (const std::exception&) {
+          SendAll(fd, Response(400, "Bad Request", ""));
+          return;
+        }
+      }
     }
     pos = next;
   }

@@ -22,6 +22,7 @@ using monitor_rfid_reader::LogLevel;
 class RfidReaderNodelet : public nodelet::Nodelet {
  public:
   ~RfidReaderNodelet() override {
+    timer_.stop();  // no diagnostics callback on a stopping driver
     if (driver_) driver_->Stop();
   }
 
