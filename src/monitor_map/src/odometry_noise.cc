@@ -47,23 +47,22 @@ std::vector<Eigen::Vector3d> CorruptOdometry(const std::vector<Eigen::Vector3d>&
   for (size_t k = 1; k < truth.size(); ++k) {
     const Eigen::Vector3d& a = truth[k - 1];
     const Eigen::Vector3d& b = truth[k];
-    const double dx = b.x() - a.x(), dy = b.y() - a.y();
-    const double trans = std::hypot(dx, dy);
-    const double rot1 = trans < 1e-3 ? 0.0 : WrapAngle(std::atan2(dy, dx) - a.z());
-    const double rot2 = WrapAngle(b.z() - a.z() - rot1);
-    const double trans_n =
-        trans + (o.k_trans_per_m * trans + o.k_trans_per_rad * (std::abs(rot1) + std::abs(rot2))) *
-                    n01(rng);
-    const double rot1_n =
-        rot1 + (o.k_rot_per_rad * std::abs(rot1) + o.k_rot_per_m * trans) * n01(rng);
+    const double ca = std::cos(a.z()), sa = std::sin(a.z());
+    const double wx = b.x() - a.x(), wy = b.y() - a.y();
+    const double dx = ca * wx + sa * wy, dy = -sa * wx + ca * wy;  // step in the frame of a
+    const double dtheta = WrapAngle(b.z() - a.z());
+    const double trans = std::hypot(dx, dy), rot = std::abs(dtheta);
+    const double sigma_t = o.k_trans_per_m * trans + o.k_trans_per_rad * rot;
+    const double sigma_r = o.k_rot_per_rad * rot + o.k_rot_per_m * trans;
+    const double e_t = sigma_t * n01(rng), e_r = sigma_r * n01(rng);
     drift += o.drift_walk_std * std::sqrt(trans) * n01(rng);
-    const double rot2_n = rot2 +
-                          (o.k_rot_per_rad * std::abs(rot2) + o.k_rot_per_m * trans) * n01(rng) +
-                          drift * trans;
-    const double heading = current.z() + rot1_n;
-    current =
-        Eigen::Vector3d(current.x() + trans_n * std::cos(heading),
-                        current.y() + trans_n * std::sin(heading), WrapAngle(heading + rot2_n));
+    const double scale = trans > 1e-9 ? 1.0 + e_t / trans : 1.0;
+    const double ce = std::cos(0.5 * e_r), se = std::sin(0.5 * e_r);
+    const double ndx = scale * (ce * dx - se * dy), ndy = scale * (se * dx + ce * dy);
+    const double ndtheta = dtheta + e_r + drift * trans;
+    const double cc = std::cos(current.z()), sc = std::sin(current.z());
+    current = Eigen::Vector3d(current.x() + cc * ndx - sc * ndy, current.y() + sc * ndx + cc * ndy,
+                              WrapAngle(current.z() + ndtheta));
     out.push_back(current);
   }
   return out;

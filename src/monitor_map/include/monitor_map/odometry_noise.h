@@ -1,14 +1,18 @@
 // Odometry corruption for evaluating localization on logs whose odometry is already corrected.
 //
 // Noise model, per step k between consecutive laser messages, on the true relative motion
-// decomposed as (rot1, trans, rot2) (rotate towards the new position, drive, rotate to the new
-// heading; rot1 = 0 when trans < 1 mm):
-//   trans' = trans + N(0, (k_trans_per_m * trans + k_trans_per_rad * (|rot1| + |rot2|))^2)
-//   rot1'  = rot1  + N(0, (k_rot_per_rad * |rot1| + k_rot_per_m * trans)^2)
-//   rot2'  = rot2  + N(0, (k_rot_per_rad * |rot2| + k_rot_per_m * trans)^2) + b_k * trans
+// (dx, dy, dtheta) in the frame of the previous pose, trans = |(dx, dy)|, rot = |dtheta|:
+//   sigma_t = k_trans_per_m * trans + k_trans_per_rad * rot      (translation length)
+//   sigma_r = k_rot_per_rad * rot + k_rot_per_m * trans          (heading change)
+//   e_t ~ N(0, sigma_t^2), e_r ~ N(0, sigma_r^2)
+//   (dx', dy') = (1 + e_t / trans) * Rot(e_r / 2) * (dx, dy)    (the heading error builds up
+//                                                                 during the step: half of it
+//                                                                 turns the translation)
+//   dtheta'    = dtheta + e_r + b_k * trans
 // with a slow heading drift b_k [rad/m]: b_0 ~ N(0, drift_rate_std^2), then a random walk
-// b_k = b_(k-1) + N(0, drift_walk_std^2 * trans). The corrupted odometry starts at the first true
-// pose and integrates the corrupted steps. Deterministic for a given seed.
+// b_k = b_(k-1) + N(0, drift_walk_std^2 * trans). A robot at rest gets no noise. The corrupted
+// odometry starts at the first true pose and integrates the corrupted steps. Deterministic for a
+// given seed.
 //
 // Levels: "default" (5 % translation, 5 % rotation, 0.01 rad/m cross terms, drift 0.01 rad/m) and
 // "harsh" (15 %, 15 %, 0.03, drift 0.03 rad/m).

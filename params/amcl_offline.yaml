@@ -1,0 +1,45 @@
+# amcl_offline: every key of the AMCL core options (monitor_amcl/amcl_options.h) with the tool's
+# default; the tool differs from the core only in update_min_d / update_min_a = 0 (one update
+# per laser line). Units and meaning: docs/amcl.md.
+min_particles: 500
+max_particles: 5000
+kld_err: 0.01
+kld_z: 0.99
+kld_bin_xy_m: 0.5
+kld_bin_a_rad: 0.174532925199
+update_min_d: 0
+update_min_a: 0
+resample_interval: 2
+recovery_alpha_slow: 0.001
+recovery_alpha_fast: 0.1
+seed: 0
+odom_model_type: diff-corrected
+odom_alpha1: 0.03
+odom_alpha2: 0.01
+odom_alpha3: 0.03
+odom_alpha4: 0.005
+odom_jump_max_m: 5
+laser_model_type: likelihood_field_prob
+laser_max_beams: 180
+laser_min_range: -1
+laser_max_range: -1
+laser_z_hit: 0.95
+laser_z_short: 0.1
+laser_z_max: 0.05
+laser_z_rand: 0.05
+laser_sigma_hit: 0.1
+laser_lambda_short: 0.1
+laser_likelihood_max_dist: 2
+laser_beam_correlation: 1
+refine_estimate: true
+refine_iterations: 10
+refine_max_shift_m: 0.3
+refine_max_rot_rad: 0.2
+initial_pose_x: 0
+initial_pose_y: 0
+initial_pose_a: 0
+initial_cov_xx: 0.25
+initial_cov_yy: 0.25
+initial_cov_aa: 0.068538919452
+map_occupied_min: 65
+map_free_max: 19

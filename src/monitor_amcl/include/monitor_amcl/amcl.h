@@ -1,0 +1,158 @@
+// Adaptive Monte Carlo localization of a planar base on an occupancy grid.
+//
+// Per scan: when the odometry moved more than update_min_d / update_min_a since the last filter
+// update (or an update is forced: first scan after an initialization, a nomotion request), the
+// particles are moved by the odometry motion model, weighted by the laser model, the pose estimate
+// is recomputed (highest-weight cluster, as ROS amcl), and every resample_interval updates the set
+// is resampled: low-variance (systematic) resampling with a KLD-sampling particle count and
+// augmented-MCL random injection (recovery_alpha_slow / recovery_alpha_fast).
+//
+// Laser models (laser_model_type): likelihood_field_prob (product of per-beam mixtures
+// z_hit N(d; 0, sigma_hit) + z_rand / max_range on the distance d to the nearest obstacle),
+// likelihood_field (ROS amcl's default heuristic: 1 + sum of cubed per-beam mixtures) and beam
+// (ray casting: z_hit, z_short, z_max, z_rand mixture, product over beams). Ranges that are NaN,
+// infinite, <= 0, below the minimum or at/above the maximum are not used by the likelihood-field
+// models (the beam model uses no-returns as max-range readings).
+//
+// Never produces non-finite particles: bad odometry or scans are rejected (counted), a scan whose
+// weights all vanish leaves the weights uniform.
+//
+// Thread safety: none; one thread drives an instance.
+#ifndef MONITOR_AMCL_AMCL_H_
+#define MONITOR_AMCL_AMCL_H_
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "monitor_amcl/amcl_options.h"
+#include "monitor_amcl/motion_model.h"
+#include "monitor_map/occupancy_grid.h"
+
+namespace monitor_amcl {
+
+// A planar laser scan; beam i at angle angle_min_rad + i * angle_increment_rad in the laser frame.
+struct LaserScan2D {
+  std::vector<float> ranges_m;
+  double angle_min_rad = 0.0;
+  double angle_increment_rad = 0.0;
+  double range_min_m = 0.0;  // sensor minimum [m]
+  double range_max_m = 0.0;  // sensor maximum: ranges at or above are no-returns [m]
+  // Laser pose in the base frame (x, y, yaw) and whether it is mounted upside down (its z axis
+  // pointing down, which mirrors the beam angles).
+  Eigen::Vector3d T_base_laser = Eigen::Vector3d::Zero();
+  bool upside_down = false;
+};
+
+struct Particle {
+  Eigen::Vector3d pose;  // x, y, theta of the base in the map frame [m, m, rad]
+  double weight;         // normalized
+};
+
+struct PoseEstimate {
+  Eigen::Vector3d pose = Eigen::Vector3d::Zero();        // base in map [m, m, rad]
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of (x, y, theta)
+  double cluster_weight = 0.0;  // share of the particle weight in the chosen cluster
+  int clusters = 0;
+  bool valid = false;
+};
+
+struct AmclStats {
+  int64_t scans = 0;    // scans given to ProcessScan
+  int64_t updates = 0;  // filter updates (motion + sensor)
+  int64_t resamples = 0;
+  int64_t rejected_scans = 0;      // no usable beam or inconsistent scan
+  int64_t rejected_odometry = 0;   // non-finite odometry
+  int64_t odometry_jumps = 0;      // steps longer than odom_jump_max_m (not applied)
+  int64_t degenerate_weights = 0;  // updates where every weight vanished
+  int64_t random_particles = 0;    // augmented-MCL injections
+  int64_t refinements = 0;         // estimates replaced by their refinement
+  int last_beams = 0;              // beams used by the last update
+};
+
+class Amcl {
+ public:
+  // Throws std::invalid_argument when options.Validate() fails.
+  explicit Amcl(const AmclOptions& options);
+  ~Amcl();
+
+  // Sets the map (copied) and precomputes the distance map and score tables. Throws
+  // std::invalid_argument on an empty grid or a grid without free cells.
+  void SetMap(const monitor_map::OccupancyGrid& map);
+  bool HasMap() const;
+  const monitor_map::OccupancyGrid& map() const;
+
+  // Gaussian initialization around a base pose in the map frame.
+  void InitializePose(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance);
+  // InitializePose from the initial_pose_* / initial_cov_* options.
+  void InitializeFromOptions();
+  // Uniform initialization over the free cells (max_particles particles).
+  void InitializeGlobal();
+  bool initialized() const { return initialized_; }
+  // The next scan updates the filter even without motion (ROS request_nomotion_update).
+  void RequestNomotionUpdate() { force_update_ = true; }
+
+  // Feeds a scan with the odometry pose of the base (odom frame) at the scan's time. Returns true
+  // when the filter was updated.
+  bool ProcessScan(const Eigen::Vector3d& odom_pose, const LaserScan2D& scan);
+
+  // Estimate of the last filter update.
+  const PoseEstimate& estimate() const { return estimate_; }
+  // map -> odom (x, y, yaw) from the estimate and the odometry pose of the last update.
+  Eigen::Vector3d T_map_odom() const;
+  // Base pose in the map for an odometry pose (T_map_odom (+) odom_pose).
+  Eigen::Vector3d MapPose(const Eigen::Vector3d& odom_pose) const;
+
+  const std::vector<Particle>& particles() const { return particles_; }
+  const AmclStats& stats() const { return stats_; }
+  const AmclOptions& options() const { return options_; }
+  double w_slow() const { return w_slow_; }
+  double w_fast() const { return w_fast_; }
+
+  // Log-likelihood of a scan from a base pose (the model in use), for tests and tools.
+  double ScanLogLikelihood(const Eigen::Vector3d& pose, const LaserScan2D& scan);
+  // Precomputed distance to the nearest obstacle of a map point [m] (cut-off outside the map).
+  double DistanceAt(double x_m, double y_m) const;
+
+ private:
+  struct Map;
+  struct Beams;
+  bool PrepareBeams(const LaserScan2D& scan);
+  void MotionUpdate(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  void SensorUpdate();
+  void Resample();
+  void ComputeEstimate();
+  Eigen::Vector3d RandomFreePose();
+  double BeamModelLogLikelihood(const Eigen::Vector3d& pose) const;
+  // Distance map at continuous grid coordinates [cells], bilinear, in cells; gradient per cell.
+  double InterpolatedDistance(double gx, double gy, double* ddx, double* ddy) const;
+  // Smooth scan log-likelihood and Gauss-Newton refinement of a map pose (grid-frame maths).
+  double SmoothLogLikelihood(const Eigen::Vector3d& pose_grid) const;
+  Eigen::Vector3d RefinePose(const Eigen::Vector3d& pose_map) const;
+
+  AmclOptions options_;
+  MotionNoise noise_;
+  std::unique_ptr<Map> map_;
+  std::unique_ptr<Beams> beams_;
+  std::mt19937_64 rng_;
+  std::vector<Particle> particles_;
+  std::vector<double> log_weights_;
+  std::vector<double> scores_;
+  PoseEstimate estimate_;
+  AmclStats stats_;
+  Eigen::Vector3d last_update_odom_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d estimate_odom_ = Eigen::Vector3d::Zero();
+  bool have_odom_ = false;
+  bool initialized_ = false;
+  bool force_update_ = false;
+  int updates_since_resample_ = 0;
+  double w_slow_ = 0.0, w_fast_ = 0.0;
+};
+
+}  // namespace monitor_amcl
+
+#endif  // MONITOR_AMCL_AMCL_H_

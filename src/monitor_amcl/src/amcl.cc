@@ -1,0 +1,669 @@
+#include "monitor_amcl/amcl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+
+#include <Eigen/Cholesky>
+
+#include "monitor_amcl/kld.h"
+#include "monitor_amcl/likelihood_field.h"
+#include "monitor_common/robot_geometry.h"
+#include "monitor_map/carmen_log.h"
+
+namespace monitor_amcl {
+
+using monitor_common::WrapAngle;
+
+enum class LaserModel { kProb, kCube, kBeam };
+
+struct Amcl::Map {
+  monitor_map::OccupancyGrid grid;
+  std::vector<float> dist;   // distance to the nearest obstacle [m]
+  std::vector<float> score;  // per-cell beam score for the table's max range
+  float off_map_score = 0.0f;
+  double score_max_range = -1.0;  // max range the table was built for
+  std::vector<uint8_t> occupied;  // beam model ray casting
+  std::vector<int> free_cells;
+  double cos_o = 1.0, sin_o = 0.0;
+};
+
+struct Amcl::Beams {
+  std::vector<float> ex, ey;        // end points in the base frame [cells]
+  std::vector<float> range, angle;  // beam model: range [m], angle in the base frame [rad]
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // laser origin in the base frame [m]
+  double max_range = 0.0;
+  int n = 0;
+};
+
+namespace {
+
+LaserModel ModelOf(const std::string& name) {
+  if (name == "likelihood_field") return LaserModel::kCube;
+  if (name == "beam") return LaserModel::kBeam;
+  return LaserModel::kProb;
+}
+
+double LogSumExp(const std::vector<double>& v) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (double x : v) m = std::max(m, x);
+  if (!std::isfinite(m)) return m;
+  double s = 0.0;
+  for (double x : v) s += std::exp(x - m);
+  return m + std::log(s);
+}
+
+}  // namespace
+
+Amcl::Amcl(const AmclOptions& options)
+    : options_(options), beams_(new Beams), rng_(static_cast<uint64_t>(options.seed)) {
+  const std::string error = options_.Validate();
+  if (!error.empty()) throw std::invalid_argument(error);
+  noise_.corrected = options_.odom_model_type == "diff-corrected";
+  noise_.alpha1 = options_.odom_alpha1;
+  noise_.alpha2 = options_.odom_alpha2;
+  noise_.alpha3 = options_.odom_alpha3;
+  noise_.alpha4 = options_.odom_alpha4;
+}
+
+Amcl::~Amcl() = default;
+
+void Amcl::SetMap(const monitor_map::OccupancyGrid& grid) {
+  if (grid.width <= 0 || grid.height <= 0 || !(grid.resolution_m > 0.0) ||
+      grid.data.size() != static_cast<size_t>(grid.width) * grid.height) {
+    throw std::invalid_argument("empty or inconsistent map");
+  }
+  auto map = std::make_unique<Map>();
+  map->grid = grid;
+  map->cos_o = std::cos(grid.origin_yaw_rad);
+  map->sin_o = std::sin(grid.origin_yaw_rad);
+  map->dist = DistanceMap(grid, options_.map_occupied_min, options_.laser_likelihood_max_dist);
+  map->occupied.resize(grid.data.size());
+  for (size_t i = 0; i < grid.data.size(); ++i) {
+    const monitor_map::CellState state =
+        monitor_map::Classify(grid.data[i], options_.map_occupied_min, options_.map_free_max);
+    map->occupied[i] = state == monitor_map::CellState::kOccupied;
+    if (state == monitor_map::CellState::kFree) map->free_cells.push_back(static_cast<int>(i));
+  }
+  if (map->free_cells.empty()) throw std::invalid_argument("the map has no free cell");
+  map_ = std::move(map);
+}
+
+bool Amcl::HasMap() const { return map_ != nullptr; }
+const monitor_map::OccupancyGrid& Amcl::map() const { return map_->grid; }
+
+void Amcl::InitializePose(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance) {
+  if (!pose.allFinite() || !covariance.allFinite()) {
+    throw std::invalid_argument("initial pose or covariance is not finite");
+  }
+  Eigen::Matrix3d sym = 0.5 * (covariance + covariance.transpose());
+  Eigen::LLT<Eigen::Matrix3d> llt(sym + 1e-12 * Eigen::Matrix3d::Identity());
+  Eigen::Matrix3d L;
+  if (llt.info() == Eigen::Success) {
+    L = llt.matrixL();
+  } else {
+    L = sym.diagonal().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  }
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const int n = options_.max_particles;
+  particles_.resize(n);
+  for (Particle& p : particles_) {
+    const Eigen::Vector3d e(n01(rng_), n01(rng_), n01(rng_));
+    p.pose = pose + L * e;
+    p.pose.z() = WrapAngle(p.pose.z());
+    p.weight = 1.0 / n;
+  }
+  log_weights_.assign(n, -std::log(static_cast<double>(n)));
+  estimate_ = PoseEstimate();
+  estimate_.pose = pose;
+  estimate_.pose.z() = WrapAngle(pose.z());
+  estimate_.covariance = sym;
+  estimate_.valid = true;
+  estimate_.clusters = 1;
+  estimate_.cluster_weight = 1.0;
+  estimate_odom_ = last_update_odom_;
+  initialized_ = true;
+  force_update_ = true;
+  updates_since_resample_ = 0;
+  w_slow_ = w_fast_ = 0.0;
+}
+
+void Amcl::InitializeFromOptions() {
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  cov.diagonal() << options_.initial_cov_xx, options_.initial_cov_yy, options_.initial_cov_aa;
+  InitializePose({options_.initial_pose_x, options_.initial_pose_y, options_.initial_pose_a}, cov);
+}
+
+Eigen::Vector3d Amcl::RandomFreePose() {
+  const auto& cells = map_->free_cells;
+  std::uniform_int_distribution<size_t> pick(0, cells.size() - 1);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const int idx = cells[pick(rng_)];
+  const int cx = idx % map_->grid.width, cy = idx / map_->grid.width;
+  const double gx = (cx + u01(rng_)) * map_->grid.resolution_m;
+  const double gy = (cy + u01(rng_)) * map_->grid.resolution_m;
+  return {map_->grid.origin_x_m + map_->cos_o * gx - map_->sin_o * gy,
+          map_->grid.origin_y_m + map_->sin_o * gx + map_->cos_o * gy,
+          WrapAngle(-M_PI + 2.0 * M_PI * u01(rng_))};
+}
+
+void Amcl::InitializeGlobal() {
+  if (!map_) throw std::logic_error("InitializeGlobal needs a map");
+  const int n = options_.max_particles;
+  particles_.resize(n);
+  for (Particle& p : particles_) {
+    p.pose = RandomFreePose();
+    p.weight = 1.0 / n;
+  }
+  log_weights_.assign(n, -std::log(static_cast<double>(n)));
+  initialized_ = true;
+  force_update_ = true;
+  updates_since_resample_ = 0;
+  w_slow_ = w_fast_ = 0.0;
+  ComputeEstimate();
+  estimate_odom_ = last_update_odom_;
+}
+
+Eigen::Vector3d Amcl::T_map_odom() const {
+  return monitor_map::ComposePose2(
+      estimate_.pose, monitor_map::RelativePose2(estimate_odom_, Eigen::Vector3d::Zero()));
+}
+
+Eigen::Vector3d Amcl::MapPose(const Eigen::Vector3d& odom_pose) const {
+  return monitor_map::ComposePose2(T_map_odom(), odom_pose);
+}
+
+bool Amcl::PrepareBeams(const LaserScan2D& scan) {
+  Beams& b = *beams_;
+  b.n = 0;
+  b.ex.clear();
+  b.ey.clear();
+  b.range.clear();
+  b.angle.clear();
+  const size_t n = scan.ranges_m.size();
+  if (n == 0 || !std::isfinite(scan.angle_min_rad) || !std::isfinite(scan.angle_increment_rad) ||
+      !scan.T_base_laser.allFinite()) {
+    return false;
+  }
+  // The beams must fit in one turn (an increment inconsistent with the range count is rejected).
+  if (std::abs(scan.angle_increment_rad) * (static_cast<double>(n) - 1.0) > 2.0 * M_PI + 1e-6 ||
+      (n > 1 && scan.angle_increment_rad == 0.0)) {
+    return false;
+  }
+  double max_range = options_.laser_max_range > 0.0 ? options_.laser_max_range : scan.range_max_m;
+  if (!(max_range > 0.0) || !std::isfinite(max_range)) return false;
+  const double min_range = std::max(
+      {options_.laser_min_range, std::isfinite(scan.range_min_m) ? scan.range_min_m : 0.0, 1e-3});
+  const bool beam_model = ModelOf(options_.laser_model_type) == LaserModel::kBeam;
+  std::vector<int> usable;
+  usable.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    const float r = scan.ranges_m[i];
+    if (std::isnan(r) || r <= 0.0f || r < min_range) continue;
+    const bool no_return = !(r < max_range);  // also +inf
+    if (no_return && !beam_model) continue;
+    usable.push_back(static_cast<int>(i));
+  }
+  if (usable.empty()) return false;
+  const int count = static_cast<int>(usable.size());
+  const int take = std::min(count, options_.laser_max_beams);
+  const double inv_res = map_ ? 1.0 / map_->grid.resolution_m : 1.0;
+  const double yaw = scan.T_base_laser.z();
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  b.origin = scan.T_base_laser.head<2>();
+  b.max_range = max_range;
+  for (int j = 0; j < take; ++j) {
+    const int i = usable[take == 1 ? 0
+                                   : static_cast<int>(std::lround(static_cast<double>(j) *
+                                                                  (count - 1) / (take - 1)))];
+    double a = scan.angle_min_rad + i * scan.angle_increment_rad;
+    if (scan.upside_down) a = -a;
+    const double r = std::min(static_cast<double>(scan.ranges_m[i]), max_range);
+    const double ca = std::cos(a), sa = std::sin(a);
+    // Direction in the base frame: yaw rotation of the (possibly mirrored) laser-frame direction.
+    const double dx = c * ca - s * sa, dy = s * ca + c * sa;
+    b.ex.push_back(static_cast<float>((b.origin.x() + r * dx) * inv_res));
+    b.ey.push_back(static_cast<float>((b.origin.y() + r * dy) * inv_res));
+    b.range.push_back(static_cast<float>(r));
+    b.angle.push_back(static_cast<float>(std::atan2(dy, dx)));
+  }
+  b.n = take;
+  // Score table for this max range (the z_rand term depends on it).
+  Map& m = *map_;
+  const LaserModel model = ModelOf(options_.laser_model_type);
+  if (model != LaserModel::kBeam && m.score_max_range != max_range) {
+    const double z_hit = options_.laser_z_hit, z_rand = options_.laser_z_rand / max_range;
+    const double k = 1.0 / (2.0 * options_.laser_sigma_hit * options_.laser_sigma_hit);
+    auto score = [&](double d) {
+      const double pz = z_hit * std::exp(-d * d * k) + z_rand;
+      return static_cast<float>(model == LaserModel::kCube ? pz * pz * pz : std::log(pz));
+    };
+    m.score.resize(m.dist.size());
+    for (size_t i = 0; i < m.dist.size(); ++i) m.score[i] = score(m.dist[i]);
+    m.off_map_score = score(options_.laser_likelihood_max_dist);
+    m.score_max_range = max_range;
+  }
+  return true;
+}
+
+double Amcl::BeamModelLogLikelihood(const Eigen::Vector3d& pose) const {
+  const Map& m = *map_;
+  const Beams& b = *beams_;
+  const auto& g = m.grid;
+  const double c = std::cos(pose.z()), s = std::sin(pose.z());
+  const Eigen::Vector2d o(pose.x() + c * b.origin.x() - s * b.origin.y(),
+                          pose.y() + s * b.origin.x() + c * b.origin.y());
+  const double step = 0.5 * g.resolution_m;
+  const double var2 = 2.0 * options_.laser_sigma_hit * options_.laser_sigma_hit;
+  const double norm_hit = 1.0 / (std::sqrt(M_PI * var2));
+  double sum = 0.0;
+  for (int j = 0; j < b.n; ++j) {
+    const double a = pose.z() + b.angle[j];
+    const double ca = std::cos(a), sa = std::sin(a);
+    double expected = b.max_range;
+    for (double t = 0.0; t < b.max_range; t += step) {
+      const Eigen::Vector2d gp = g.WorldToGrid({o.x() + t * ca, o.y() + t * sa});
+      const int ix = static_cast<int>(std::floor(gp.x())),
+                iy = static_cast<int>(std::floor(gp.y()));
+      if (!g.InBounds(ix, iy) || m.occupied[static_cast<size_t>(iy) * g.width + ix]) {
+        expected = t;
+        break;
+      }
+    }
+    const double z = b.range[j];
+    double pz = 0.0;
+    const double dz = z - expected;
+    pz += options_.laser_z_hit * norm_hit * std::exp(-dz * dz / var2);
+    if (z < expected) {
+      pz += options_.laser_z_short * options_.laser_lambda_short *
+            std::exp(-options_.laser_lambda_short * z);
+    }
+    if (z >= b.max_range) pz += options_.laser_z_max;
+    if (z < b.max_range) pz += options_.laser_z_rand / b.max_range;
+    sum += std::log(std::max(pz, 1e-300));
+  }
+  return sum / options_.laser_beam_correlation;
+}
+
+void Amcl::SensorUpdate() {
+  const Map& m = *map_;
+  const Beams& b = *beams_;
+  const LaserModel model = ModelOf(options_.laser_model_type);
+  const size_t n = particles_.size();
+  scores_.resize(n);
+  const float inv_res = static_cast<float>(1.0 / m.grid.resolution_m);
+  const unsigned w = static_cast<unsigned>(m.grid.width), h = static_cast<unsigned>(m.grid.height);
+  const float* table = m.score.data();
+  const float off = m.off_map_score;
+  const float* ex = b.ex.data();
+  const float* ey = b.ey.data();
+  const int nb = b.n;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& p = particles_[i].pose;
+    if (model == LaserModel::kBeam) {
+      scores_[i] = BeamModelLogLikelihood(p);
+      continue;
+    }
+    const double dx = p.x() - m.grid.origin_x_m, dy = p.y() - m.grid.origin_y_m;
+    const float px = static_cast<float>(m.cos_o * dx + m.sin_o * dy) * inv_res;
+    const float py = static_cast<float>(-m.sin_o * dx + m.cos_o * dy) * inv_res;
+    const double th = p.z() - m.grid.origin_yaw_rad;
+    const float c = static_cast<float>(std::cos(th)), s = static_cast<float>(std::sin(th));
+    float sum = 0.0f;
+    for (int j = 0; j < nb; ++j) {
+      const float gx = px + c * ex[j] - s * ey[j];
+      const float gy = py + s * ex[j] + c * ey[j];
+      const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
+      sum += (static_cast<unsigned>(ix) < w && static_cast<unsigned>(iy) < h && gx >= 0.0f &&
+              gy >= 0.0f)
+                 ? table[static_cast<size_t>(iy) * w + ix]
+                 : off;
+    }
+    scores_[i] =
+        model == LaserModel::kCube ? std::log(1.0 + sum) : sum / options_.laser_beam_correlation;
+  }
+  // Augmented MCL: average likelihood of the scan under the current (weighted) particle set, per
+  // beam (a geometric mean) so that it does not depend on the beam count.
+  std::vector<double> prior(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(scores_[i])) scores_[i] = -std::numeric_limits<double>::infinity();
+    prior[i] = std::log(std::max(particles_[i].weight, 1e-300)) + scores_[i];
+    log_weights_[i] += scores_[i];
+  }
+  const double log_avg = LogSumExp(prior);
+  if (std::isfinite(log_avg) && options_.recovery_alpha_slow > 0.0) {
+    const double q = model == LaserModel::kCube
+                         ? std::exp(log_avg) / (1.0 + nb)
+                         : std::exp(log_avg * options_.laser_beam_correlation / nb);
+    if (w_slow_ == 0.0) {
+      w_slow_ = q;
+    } else {
+      w_slow_ += options_.recovery_alpha_slow * (q - w_slow_);
+    }
+    if (w_fast_ == 0.0) {
+      w_fast_ = q;
+    } else {
+      w_fast_ += options_.recovery_alpha_fast * (q - w_fast_);
+    }
+  }
+  const double total = LogSumExp(log_weights_);
+  if (!std::isfinite(total)) {
+    ++stats_.degenerate_weights;
+    for (size_t i = 0; i < n; ++i) {
+      log_weights_[i] = -std::log(static_cast<double>(n));
+      particles_[i].weight = 1.0 / n;
+    }
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    log_weights_[i] -= total;
+    particles_[i].weight = std::exp(log_weights_[i]);
+  }
+}
+
+void Amcl::MotionUpdate(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const OdometryStep step = DecomposeOdometry(from, to);
+  const Eigen::Vector3d std = MotionStd(step, noise_);
+  for (Particle& p : particles_) p.pose = SampleMotion(p.pose, step, std, &rng_);
+}
+
+void Amcl::Resample() {
+  const size_t n = particles_.size();
+  const int max_n = options_.max_particles;
+  // Low-variance (systematic) sample of max_particles draws ...
+  std::vector<int> drawn(max_n);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double step = 1.0 / max_n;
+  double u = u01(rng_) * step, cumulative = particles_[0].weight;
+  size_t i = 0;
+  for (int k = 0; k < max_n; ++k) {
+    while (u > cumulative && i + 1 < n) cumulative += particles_[++i].weight;
+    drawn[k] = static_cast<int>(i);
+    u += step;
+  }
+  // ... taken in random order until the KLD bound for the bins seen so far is met.
+  double w_diff = 0.0;
+  if (options_.recovery_alpha_slow > 0.0 && w_slow_ > 0.0) {
+    w_diff = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+  }
+  std::vector<Particle> next;
+  next.reserve(max_n);
+  std::unordered_map<uint64_t, int> bins;
+  bins.reserve(static_cast<size_t>(max_n) * 2);
+  int limit = max_n;
+  for (int k = 0; k < max_n; ++k) {
+    std::uniform_int_distribution<int> pick(k, max_n - 1);
+    std::swap(drawn[k], drawn[pick(rng_)]);
+    Particle p{};
+    if (w_diff > 0.0 && u01(rng_) < w_diff) {
+      p.pose = RandomFreePose();
+      ++stats_.random_particles;
+    } else {
+      p.pose = particles_[drawn[k]].pose;
+    }
+    next.push_back(p);
+    bins.emplace(
+        PoseBin(p.pose.x(), p.pose.y(), p.pose.z(), options_.kld_bin_xy_m, options_.kld_bin_a_rad),
+        0);
+    limit = KldSampleCount(static_cast<int>(bins.size()), options_.kld_err, options_.kld_z,
+                           options_.min_particles, max_n);
+    if (static_cast<int>(next.size()) >= limit) break;
+  }
+  if (w_diff > 0.0) w_slow_ = w_fast_ = 0.0;
+  const double w = 1.0 / next.size();
+  for (Particle& p : next) p.weight = w;
+  particles_.swap(next);
+  log_weights_.assign(particles_.size(), std::log(w));
+  ++stats_.resamples;
+}
+
+void Amcl::ComputeEstimate() {
+  // Clusters: connected components of occupied histogram bins (26-neighbourhood, yaw wraps).
+  const double bxy = options_.kld_bin_xy_m, ba = options_.kld_bin_a_rad;
+  const int na = std::max(1, static_cast<int>(std::ceil(2.0 * M_PI / ba)));
+  struct Bin {
+    int ix, iy, ia;
+    int cluster = -1;
+  };
+  auto key = [](int ix, int iy, int ia) {
+    return (static_cast<uint64_t>(static_cast<uint32_t>(ix) & 0x1FFFFF) << 42) |
+           (static_cast<uint64_t>(static_cast<uint32_t>(iy) & 0x1FFFFF) << 21) |
+           static_cast<uint64_t>(static_cast<uint32_t>(ia) & 0x1FFFFF);
+  };
+  std::unordered_map<uint64_t, int> index;
+  std::vector<Bin> bins;
+  std::vector<int> particle_bin(particles_.size());
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    const Eigen::Vector3d& p = particles_[i].pose;
+    const int ix = static_cast<int>(std::floor(p.x() / bxy));
+    const int iy = static_cast<int>(std::floor(p.y() / bxy));
+    const int ia = std::min(na - 1, static_cast<int>(std::floor((p.z() + M_PI) / ba)));
+    const auto it = index.emplace(key(ix, iy, ia), static_cast<int>(bins.size()));
+    if (it.second) bins.push_back({ix, iy, ia});
+    particle_bin[i] = it.first->second;
+  }
+  int clusters = 0;
+  std::vector<int> stack;
+  for (size_t b = 0; b < bins.size(); ++b) {
+    if (bins[b].cluster >= 0) continue;
+    bins[b].cluster = clusters;
+    stack.assign(1, static_cast<int>(b));
+    while (!stack.empty()) {
+      const Bin cur = bins[stack.back()];
+      stack.pop_back();
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int da = -1; da <= 1; ++da) {
+            const int ia = ((cur.ia + da) % na + na) % na;
+            const auto it = index.find(key(cur.ix + dx, cur.iy + dy, ia));
+            if (it == index.end() || bins[it->second].cluster >= 0) continue;
+            bins[it->second].cluster = clusters;
+            stack.push_back(it->second);
+          }
+        }
+      }
+    }
+    ++clusters;
+  }
+  struct Sum {
+    double w = 0, x = 0, y = 0, c = 0, s = 0, xx = 0, xy = 0, yy = 0;
+  };
+  std::vector<Sum> sums(clusters);
+  double total = 0.0;
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    const Particle& p = particles_[i];
+    Sum& s = sums[bins[particle_bin[i]].cluster];
+    const double w = p.weight;
+    s.w += w;
+    s.x += w * p.pose.x();
+    s.y += w * p.pose.y();
+    s.c += w * std::cos(p.pose.z());
+    s.s += w * std::sin(p.pose.z());
+    s.xx += w * p.pose.x() * p.pose.x();
+    s.xy += w * p.pose.x() * p.pose.y();
+    s.yy += w * p.pose.y() * p.pose.y();
+    total += w;
+  }
+  int best = -1;
+  for (int c = 0; c < clusters; ++c) {
+    if (best < 0 || sums[c].w > sums[best].w) best = c;
+  }
+  if (best < 0 || !(sums[best].w > 0.0)) return;
+  const Sum& s = sums[best];
+  PoseEstimate e;
+  const double mx = s.x / s.w, my = s.y / s.w;
+  e.pose = {mx, my, std::atan2(s.s, s.c)};
+  e.covariance.setZero();
+  e.covariance(0, 0) = std::max(0.0, s.xx / s.w - mx * mx);
+  e.covariance(1, 1) = std::max(0.0, s.yy / s.w - my * my);
+  e.covariance(0, 1) = e.covariance(1, 0) = s.xy / s.w - mx * my;
+  const double r = std::min(1.0, std::hypot(s.c, s.s) / s.w);
+  e.covariance(2, 2) = r > 1e-12 ? -2.0 * std::log(r) : 4.0 * M_PI * M_PI;
+  e.cluster_weight = total > 0.0 ? s.w / total : 0.0;
+  e.clusters = clusters;
+  e.valid = e.pose.allFinite() && e.covariance.allFinite();
+  if (e.valid) estimate_ = e;
+}
+
+double Amcl::InterpolatedDistance(double gx, double gy, double* ddx, double* ddy) const {
+  const Map& m = *map_;
+  const int w = m.grid.width, h = m.grid.height;
+  const double cap = options_.laser_likelihood_max_dist / m.grid.resolution_m;
+  const double u = gx - 0.5, v = gy - 0.5;
+  const int i0 = static_cast<int>(std::floor(u)), j0 = static_cast<int>(std::floor(v));
+  if (i0 < 0 || j0 < 0 || i0 + 1 >= w || j0 + 1 >= h) {
+    *ddx = *ddy = 0.0;
+    return cap;
+  }
+  const double fx = u - i0, fy = v - j0;
+  const double inv_res = 1.0 / m.grid.resolution_m;
+  const float* d = &m.dist[static_cast<size_t>(j0) * w + i0];
+  const double d00 = d[0] * inv_res, d10 = d[1] * inv_res, d01 = d[w] * inv_res,
+               d11 = d[w + 1] * inv_res;
+  *ddx = (1 - fy) * (d10 - d00) + fy * (d11 - d01);
+  *ddy = (1 - fx) * (d01 - d00) + fx * (d11 - d10);
+  return (1 - fy) * ((1 - fx) * d00 + fx * d10) + fy * ((1 - fx) * d01 + fx * d11);
+}
+
+double Amcl::SmoothLogLikelihood(const Eigen::Vector3d& q) const {
+  const Beams& b = *beams_;
+  const double res = map_->grid.resolution_m;
+  const double k = res * res / (2.0 * options_.laser_sigma_hit * options_.laser_sigma_hit);
+  const double z_rand = options_.laser_z_rand / b.max_range;
+  const double c = std::cos(q.z()), s = std::sin(q.z());
+  double sum = 0.0, gx_unused, gy_unused;
+  for (int j = 0; j < b.n; ++j) {
+    const double d =
+        InterpolatedDistance(q.x() + c * b.ex[j] - s * b.ey[j], q.y() + s * b.ex[j] + c * b.ey[j],
+                             &gx_unused, &gy_unused);
+    sum += std::log(options_.laser_z_hit * std::exp(-d * d * k) + z_rand);
+  }
+  return sum;
+}
+
+Eigen::Vector3d Amcl::RefinePose(const Eigen::Vector3d& pose_map) const {
+  const Map& m = *map_;
+  const Beams& b = *beams_;
+  const double res = m.grid.resolution_m;
+  // Map pose -> grid frame (cells, yaw relative to the grid).
+  const double dx0 = pose_map.x() - m.grid.origin_x_m, dy0 = pose_map.y() - m.grid.origin_y_m;
+  const Eigen::Vector3d start((m.cos_o * dx0 + m.sin_o * dy0) / res,
+                              (-m.sin_o * dx0 + m.cos_o * dy0) / res,
+                              pose_map.z() - m.grid.origin_yaw_rad);
+  const double k = res * res / (2.0 * options_.laser_sigma_hit * options_.laser_sigma_hit);
+  const double z_rand = options_.laser_z_rand / b.max_range;
+  Eigen::Vector3d q = start;
+  for (int iter = 0; iter < options_.refine_iterations; ++iter) {
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    const double c = std::cos(q.z()), s = std::sin(q.z());
+    for (int j = 0; j < b.n; ++j) {
+      double ddx, ddy;
+      const double d = InterpolatedDistance(q.x() + c * b.ex[j] - s * b.ey[j],
+                                            q.y() + s * b.ex[j] + c * b.ey[j], &ddx, &ddy);
+      const double hit = options_.laser_z_hit * std::exp(-d * d * k);
+      const double w = hit / (hit + z_rand);  // responsibility of the hit component
+      if (w < 1e-3) continue;
+      const Eigen::Vector3d J(
+          ddx, ddy, ddx * (-s * b.ex[j] - c * b.ey[j]) + ddy * (c * b.ex[j] - s * b.ey[j]));
+      H += w * J * J.transpose();
+      g += w * J * d;
+    }
+    H.diagonal() += Eigen::Vector3d(1e-3, 1e-3, 1e-3 * 100.0);  // light damping
+    const Eigen::Vector3d delta = -H.ldlt().solve(g);
+    if (!delta.allFinite()) break;
+    q += delta;
+    if (delta.head<2>().norm() < 1e-3 && std::abs(delta.z()) < 1e-4) break;
+  }
+  const double shift = (q.head<2>() - start.head<2>()).norm() * res;
+  if (!q.allFinite() || shift > options_.refine_max_shift_m ||
+      std::abs(WrapAngle(q.z() - start.z())) > options_.refine_max_rot_rad ||
+      SmoothLogLikelihood(q) <= SmoothLogLikelihood(start)) {
+    return pose_map;
+  }
+  const double gx = q.x() * res, gy = q.y() * res;
+  return {m.grid.origin_x_m + m.cos_o * gx - m.sin_o * gy,
+          m.grid.origin_y_m + m.sin_o * gx + m.cos_o * gy,
+          WrapAngle(q.z() + m.grid.origin_yaw_rad)};
+}
+
+bool Amcl::ProcessScan(const Eigen::Vector3d& odom_pose, const LaserScan2D& scan) {
+  ++stats_.scans;
+  if (!map_ || !initialized_) return false;
+  if (!odom_pose.allFinite()) {
+    ++stats_.rejected_odometry;
+    return false;
+  }
+  if (!have_odom_) {
+    last_update_odom_ = odom_pose;
+    estimate_odom_ = odom_pose;
+    have_odom_ = true;
+    force_update_ = true;
+  }
+  const Eigen::Vector3d delta = monitor_map::RelativePose2(last_update_odom_, odom_pose);
+  const double d = delta.head<2>().norm(), a = std::abs(delta.z());
+  if (d > options_.odom_jump_max_m) {
+    // Not a motion the robot can make between two scans: re-anchor the odometry, keep the pose.
+    ++stats_.odometry_jumps;
+    const Eigen::Vector3d pose = MapPose(last_update_odom_);
+    last_update_odom_ = odom_pose;
+    estimate_odom_ = odom_pose;
+    estimate_.pose = pose;
+    return false;
+  }
+  if (!force_update_ && d < options_.update_min_d && a < options_.update_min_a) return false;
+  if (!PrepareBeams(scan)) {
+    ++stats_.rejected_scans;
+    return false;
+  }
+  if (d > 0.0 || a > 0.0) MotionUpdate(last_update_odom_, odom_pose);
+  SensorUpdate();
+  ComputeEstimate();
+  if (options_.refine_estimate) {
+    const Eigen::Vector3d refined = RefinePose(estimate_.pose);
+    if (refined != estimate_.pose) {
+      estimate_.pose = refined;
+      ++stats_.refinements;
+    }
+  }
+  last_update_odom_ = odom_pose;
+  estimate_odom_ = odom_pose;
+  force_update_ = false;
+  ++stats_.updates;
+  stats_.last_beams = beams_->n;
+  if (++updates_since_resample_ >= options_.resample_interval) {
+    Resample();
+    updates_since_resample_ = 0;
+  }
+  return true;
+}
+
+double Amcl::ScanLogLikelihood(const Eigen::Vector3d& pose, const LaserScan2D& scan) {
+  if (!map_ || !PrepareBeams(scan)) return -std::numeric_limits<double>::infinity();
+  std::vector<Particle> saved;
+  saved.swap(particles_);
+  std::vector<double> saved_log;
+  saved_log.swap(log_weights_);
+  const double saved_slow = w_slow_, saved_fast = w_fast_;
+  particles_.assign(1, Particle{pose, 1.0});
+  log_weights_.assign(1, 0.0);
+  SensorUpdate();
+  const double score = scores_[0];
+  particles_.swap(saved);
+  log_weights_.swap(saved_log);
+  w_slow_ = saved_slow;
+  w_fast_ = saved_fast;
+  return score;
+}
+
+double Amcl::DistanceAt(double x_m, double y_m) const {
+  int cx, cy;
+  if (!map_ || !map_->grid.WorldToCell({x_m, y_m}, &cx, &cy)) {
+    return options_.laser_likelihood_max_dist;
+  }
+  return map_->dist[static_cast<size_t>(cy) * map_->grid.width + cx];
+}
+
+}  // namespace monitor_amcl

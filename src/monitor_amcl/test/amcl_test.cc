@@ -1,0 +1,237 @@
+#include "monitor_amcl/amcl.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "monitor_map/carmen_log.h"
+#include "test_util.h"
+
+namespace monitor_amcl {
+namespace {
+
+using monitor_map::ComposePose2;
+using monitor_map::RelativePose2;
+
+// Drives a loop in the test room; odometry = truth corrupted by a constant scale and a yaw bias.
+std::vector<Eigen::Vector3d> Route() {
+  std::vector<Eigen::Vector3d> r;
+  const Eigen::Vector2d pts[] = {{1, 1}, {5, 1}, {9, 1.5}, {9, 5}, {5, 5}, {1, 5}, {1, 1.2}};
+  for (int k = 0; k + 1 < 7; ++k) {
+    const Eigen::Vector2d a = pts[k], b = pts[k + 1];
+    const double th = std::atan2(b.y() - a.y(), b.x() - a.x());
+    const int steps = static_cast<int>((b - a).norm() / 0.15);
+    for (int i = 0; i < steps; ++i) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
+      r.emplace_back(p.x(), p.y(), th);
+    }
+  }
+  return r;
+}
+
+std::vector<Eigen::Vector3d> Odometry(const std::vector<Eigen::Vector3d>& truth) {
+  std::vector<Eigen::Vector3d> odom{Eigen::Vector3d(0.3, -0.2, 1.0)};
+  for (size_t i = 1; i < truth.size(); ++i) {
+    Eigen::Vector3d d = RelativePose2(truth[i - 1], truth[i]);
+    d.head<2>() *= 1.05;
+    d.z() += 0.01;
+    odom.push_back(ComposePose2(odom.back(), d));
+  }
+  return odom;
+}
+
+double Drive(Amcl* amcl, double* max_error_after, size_t settle) {
+  const monitor_map::OccupancyGrid g = TestMap();
+  const auto truth = Route();
+  const auto odom = Odometry(truth);
+  double sum2 = 0.0;
+  int n = 0;
+  *max_error_after = 0.0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    amcl->ProcessScan(odom[i], CastScan(g, truth[i]));
+    for (const Particle& p : amcl->particles()) {
+      EXPECT_TRUE(p.pose.allFinite());
+    }
+    const double e = (amcl->MapPose(odom[i]).head<2>() - truth[i].head<2>()).norm();
+    if (i >= settle) {
+      sum2 += e * e;
+      ++n;
+      *max_error_after = std::max(*max_error_after, e);
+    }
+  }
+  return std::sqrt(sum2 / std::max(1, n));
+}
+
+TEST(AmclTest, TracksFromAWrongInitialGuess) {
+  AmclOptions o;
+  o.update_min_d = 0.1;
+  o.max_particles = 2000;
+  Amcl amcl(o);
+  amcl.SetMap(TestMap());
+  const Eigen::Vector3d start = Route()[0];
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  cov.diagonal() << 0.09, 0.09, 0.04;
+  amcl.InitializePose(start + Eigen::Vector3d(0.3, -0.25, 0.15), cov);
+  double max_after = 0.0;
+  const double rmse = Drive(&amcl, &max_after, 15);
+  // Perfect scans on a grid: the cell-quantized likelihood has a plateau of about a cell.
+  EXPECT_LT(rmse, 0.08);
+  EXPECT_LT(max_after, 0.15);
+  EXPECT_GT(amcl.stats().resamples, 5);
+  EXPECT_LT(amcl.particles().size(), 2000u);  // KLD shrank the set once converged
+  EXPECT_GE(amcl.particles().size(), static_cast<size_t>(o.min_particles));
+  EXPECT_LT(amcl.estimate().covariance(0, 0), 0.01);
+}
+
+TEST(AmclTest, GlobalLocalizationConverges) {
+  AmclOptions o;
+  o.update_min_d = 0.1;
+  o.max_particles = 20000;
+  o.min_particles = 500;
+  Amcl amcl(o);
+  amcl.SetMap(TestMap());
+  amcl.InitializeGlobal();
+  double max_after = 0.0;
+  const double rmse = Drive(&amcl, &max_after, 60);
+  EXPECT_LT(rmse, 0.1);
+  EXPECT_LT(max_after, 0.3);
+}
+
+TEST(AmclTest, DeterministicForASeed) {
+  AmclOptions o;
+  o.max_particles = 200;
+  o.min_particles = 100;
+  auto run = [&](int seed) {
+    o.seed = seed;
+    Amcl amcl(o);
+    amcl.SetMap(TestMap());
+    amcl.InitializePose(Route()[0], Eigen::Matrix3d::Identity() * 0.01);
+    double m;
+    Drive(&amcl, &m, 0);
+    return amcl.estimate().pose;
+  };
+  EXPECT_EQ(run(3), run(3));
+  EXPECT_NE(run(3), run(4));
+}
+
+TEST(AmclTest, BadInputNeverMakesNaNs) {
+  AmclOptions o;
+  o.max_particles = 300;
+  o.min_particles = 100;
+  Amcl amcl(o);
+  const monitor_map::OccupancyGrid g = TestMap();
+  amcl.SetMap(g);
+  const Eigen::Vector3d pose(2, 3, 0);
+  amcl.InitializePose(pose, Eigen::Matrix3d::Identity() * 0.01);
+  LaserScan2D scan = CastScan(g, pose);
+  scan.ranges_m[0] = std::nanf("");
+  scan.ranges_m[1] = INFINITY;
+  scan.ranges_m[2] = 0.0f;
+  scan.ranges_m[3] = -1.0f;
+  scan.ranges_m[4] = 1e6f;
+  EXPECT_TRUE(amcl.ProcessScan({0, 0, 0}, scan));
+  LaserScan2D empty = scan;
+  std::fill(empty.ranges_m.begin(), empty.ranges_m.end(), std::nanf(""));
+  amcl.RequestNomotionUpdate();
+  EXPECT_FALSE(amcl.ProcessScan({0, 0, 0}, empty));
+  LaserScan2D inconsistent = scan;
+  inconsistent.angle_increment_rad = 0.5;  // 181 beams over 90 rad
+  amcl.RequestNomotionUpdate();
+  EXPECT_FALSE(amcl.ProcessScan({0, 0, 0}, inconsistent));
+  EXPECT_EQ(amcl.stats().rejected_scans, 2);
+  EXPECT_FALSE(amcl.ProcessScan({NAN, 0, 0}, scan));
+  EXPECT_EQ(amcl.stats().rejected_odometry, 1);
+  EXPECT_FALSE(amcl.ProcessScan({100, 0, 0}, scan));  // a jump: not applied
+  EXPECT_EQ(amcl.stats().odometry_jumps, 1);
+  // A scan that fits nowhere (all beams far off the map) still leaves finite particles.
+  LaserScan2D off = scan;
+  off.T_base_laser = Eigen::Vector3d(500, 500, 0);
+  amcl.RequestNomotionUpdate();
+  amcl.ProcessScan({100, 0, 0}, off);
+  for (const Particle& p : amcl.particles()) {
+    ASSERT_TRUE(p.pose.allFinite());
+    ASSERT_TRUE(std::isfinite(p.weight));
+  }
+  EXPECT_TRUE(amcl.estimate().pose.allFinite());
+  EXPECT_LT((amcl.MapPose({100, 0, 0}).head<2>() - pose.head<2>()).norm(), 0.3);
+}
+
+TEST(AmclTest, UpdateThresholdsAndNomotion) {
+  AmclOptions o;
+  o.max_particles = 200;
+  o.min_particles = 100;
+  o.update_min_d = 0.2;
+  o.update_min_a = 0.5;
+  Amcl amcl(o);
+  const monitor_map::OccupancyGrid g = TestMap();
+  amcl.SetMap(g);
+  amcl.InitializePose({2, 3, 0}, Eigen::Matrix3d::Identity() * 0.01);
+  const LaserScan2D scan = CastScan(g, {2, 3, 0});
+  EXPECT_TRUE(amcl.ProcessScan({0, 0, 0}, scan));  // first scan after initialization
+  EXPECT_FALSE(amcl.ProcessScan({0.1, 0, 0}, scan));
+  EXPECT_FALSE(amcl.ProcessScan({0.1, 0, 0.3}, scan));
+  EXPECT_TRUE(amcl.ProcessScan({0.25, 0, 0}, scan));
+  EXPECT_FALSE(amcl.ProcessScan({0.25, 0, 0}, scan));
+  amcl.RequestNomotionUpdate();
+  EXPECT_TRUE(amcl.ProcessScan({0.25, 0, 0}, scan));
+  EXPECT_EQ(amcl.stats().updates, 3);
+}
+
+TEST(AmclTest, UpsideDownLaserMirrorsBeams) {
+  AmclOptions o;
+  Amcl amcl(o);
+  const monitor_map::OccupancyGrid g = TestMap();
+  amcl.SetMap(g);
+  const Eigen::Vector3d pose(2, 3, 0.3);
+  LaserScan2D scan = CastScan(g, pose);
+  const double upright = amcl.ScanLogLikelihood(pose, scan);
+  std::reverse(scan.ranges_m.begin(), scan.ranges_m.end());  // what an inverted laser reports
+  scan.upside_down = true;
+  EXPECT_NEAR(amcl.ScanLogLikelihood(pose, scan), upright, 1e-6 * std::abs(upright));
+  scan.upside_down = false;
+  EXPECT_LT(amcl.ScanLogLikelihood(pose, scan), upright - 1.0);
+}
+
+TEST(AmclTest, RecoveryInjectsParticlesWhenLost) {
+  AmclOptions o;
+  o.max_particles = 1000;
+  o.min_particles = 500;
+  o.recovery_alpha_slow = 0.001;
+  o.recovery_alpha_fast = 0.1;
+  o.resample_interval = 1;
+  o.update_min_d = 0.0;
+  Amcl amcl(o);
+  const monitor_map::OccupancyGrid g = TestMap();
+  amcl.SetMap(g);
+  const Eigen::Vector3d truth(8.5, 2.5, 2.0);
+  amcl.InitializePose({2, 3, 0}, Eigen::Matrix3d::Identity() * 0.01);  // wrong: kidnapped
+  // Some good updates at the believed pose raise w_slow, then the robot is elsewhere.
+  for (int i = 0; i < 20; ++i) {
+    amcl.RequestNomotionUpdate();
+    amcl.ProcessScan({0, 0, 0}, CastScan(g, {2, 3, 0}));
+  }
+  EXPECT_EQ(amcl.stats().random_particles, 0);
+  for (int i = 0; i < 20; ++i) {
+    amcl.RequestNomotionUpdate();
+    amcl.ProcessScan({0, 0, 0}, CastScan(g, truth));
+  }
+  // Good scans: no injection; then the scans stop fitting: w_fast drops below w_slow and random
+  // particles are injected (finding the true pose is the global-localization test's job).
+  EXPECT_GT(amcl.stats().random_particles, 0);
+  EXPECT_GT(amcl.w_slow(), 0.0);
+}
+
+TEST(AmclOptionsTest, ValidateRejectsBadValues) {
+  AmclOptions o;
+  EXPECT_EQ(o.Validate(), "");
+  o.min_particles = 10;
+  o.max_particles = 5;
+  EXPECT_NE(o.Validate().find("max_particles"), std::string::npos);
+  o = AmclOptions();
+  o.laser_model_type = "fancy";
+  EXPECT_NE(o.Validate().find("laser_model_type"), std::string::npos);
+  EXPECT_THROW(Amcl{o}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace monitor_amcl
