@@ -1,4 +1,4 @@
-// bench_loop_closure [--keyframes N] [--revisit-every K]
+// bench_loop_closure [--keyframes N] [--revisits R]
 // 1. Accuracy on a synthetic corridor: N frames along a textured wall (80 px steps), then every
 //    frame of the first half re-visited (perspective warp, gain, noise): recall at 100 % precision
 //    of the accepted loop closures, and precision/recall of the raw best hypothesis per score
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     monitor_slam::KeyframeResult result;
   };
   std::vector<Row> rows;
-  std::vector<double> detect_ms, feature_ms;
+  std::vector<double> detect_ms, detect_cpu_ms, feature_ms;
   for (int i = 0; i < n; ++i) {
     cv::Mat image;
     int truth = -1;
@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
     }
     monitor_slam::KeyframeResult r = detector.Process(image);
     detect_ms.push_back(1e3 * r.detection_time_s);
+    detect_cpu_ms.push_back(1e3 * r.detection_cpu_s);
     feature_ms.push_back(1e3 * r.feature_time_s);
     rows.push_back({truth, std::move(r)});
   }
@@ -93,10 +94,19 @@ int main(int argc, char** argv) {
     std::printf("%s keyframes %zu..%zu: mean %.2f ms, median %.2f ms, p95 %.2f ms, max %.2f ms\n",
                 name, from, to - 1, mean, s[s.size() / 2], s[s.size() * 95 / 100], s.back());
   };
-  const size_t w = std::min<size_t>(100, n / 4);
-  stats(detect_ms, 0, w, "detection");
-  stats(detect_ms, n - w, n, "detection");
-  stats(feature_ms, n - w, n, "ORB extraction");
+  // First keyframes; the last forward keyframes (no loop: quantize + score with a full memory);
+  // the re-visits at the end (loop: + temporal filter + geometric verification).
+  const size_t w = std::min<size_t>(100, forward / 4);
+  std::printf("per keyframe, first %zu / last %zu forward (no loop) / %d re-visits (loop):\n", w, w,
+              revisits);
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto& v = pass == 0 ? detect_ms : detect_cpu_ms;
+    const char* name = pass == 0 ? "detection wall" : "detection thread CPU";
+    stats(v, 0, w, name);
+    stats(v, forward - w, forward, name);
+    stats(v, forward, n, name);
+  }
+  stats(feature_ms, forward, n, "ORB extraction wall");
   std::printf("working memory %zu keyframes, vocabulary %zu words (%zu active)\n",
               detector.working_memory_size(), detector.vocabulary().num_words(),
               detector.vocabulary().num_active_words());

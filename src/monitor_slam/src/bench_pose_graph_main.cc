@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     }
 
     auto report = [&](const char* name, const PoseGraph2& result, double seconds) {
-      std::printf("%-28s chi2 %14.6f  sum|e|^2 %12.6f  time %8.1f ms", name,
+      std::printf("%-34s chi2 %14.6f  sum|e|^2 %12.6f  time %8.1f ms", name,
                   monitor_slam::Chi2(result), monitor_slam::UnweightedSquaredError(result),
                   1e3 * seconds);
       if (false_links > 0) {
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
       if (!dijkstra) mrpt_s = s;
       report(dijkstra ? "mrpt levmarq (dijkstra init)" : "mrpt levmarq", FromMrptNodes(m, input),
              s);
-      std::printf("%-28s MRPT's own final_total_sq_error %.6f after %zu iterations\n", "",
+      std::printf("%-34s MRPT's own final_total_sq_error %.6f after %zu iterations\n", "",
                   info.final_total_sq_error, info.num_iters);
     }
     std::printf("time ratio ceres(switchable, default) / mrpt levmarq: %.2f\n", ours_s / mrpt_s);

@@ -20,8 +20,9 @@ struct Adjacent {
 
 }  // namespace
 
-bool LinearInitialization(const std::vector<bool>& use, PoseGraph2* graph) {
-  auto used = [&](size_t k) { return use.empty() || use[k]; };
+bool LinearInitialization(const std::vector<double>& weights, PoseGraph2* graph) {
+  auto weight = [&](size_t k) { return weights.empty() ? 1.0 : weights[k]; };
+  auto used = [&](size_t k) { return weight(k) > 0.0; };
   std::set<int> fixed = graph->fixed;
   if (fixed.empty()) fixed.insert(graph->nodes.begin()->first);
 
@@ -78,7 +79,7 @@ bool LinearInitialization(const std::vector<bool>& use, PoseGraph2* graph) {
     if (!used(k)) continue;
     const Edge2& e = graph->edges[k];
     if (!theta_tree.count(e.from) || !theta_tree.count(e.to)) continue;
-    const double w = e.information(2, 2);
+    const double w = weight(k) * e.information(2, 2);
     const double z =
         e.measurement.theta +
         2 * M_PI *
@@ -153,6 +154,27 @@ bool LinearInitialization(const std::vector<bool>& use, PoseGraph2* graph) {
   for (const auto& [id, i] : index) {
     graph->nodes[id] = Pose2{t[2 * i], t[2 * i + 1], WrapAngle(theta[i])};
   }
+  return true;
+}
+
+bool RobustLinearInitialization(int loop_min_id_gap, double scale_chi2, int iterations,
+                                PoseGraph2* graph) {
+  std::vector<double> weights(graph->edges.size(), 1.0);
+  PoseGraph2 work = *graph;
+  for (int it = 0; it < iterations; ++it) {
+    work.nodes = graph->nodes;
+    if (!LinearInitialization(weights, &work)) return false;
+    for (size_t k = 0; k < work.edges.size(); ++k) {
+      const Edge2& e = work.edges[k];
+      if (std::abs(e.to - e.from) < loop_min_id_gap) continue;
+      const Eigen::Vector3d err =
+          EdgeError(work.nodes.at(e.from), work.nodes.at(e.to), e.measurement);
+      weights[k] = 1.0 / (1.0 + err.dot(e.information * err) / scale_chi2);
+    }
+  }
+  work.nodes = graph->nodes;
+  if (!LinearInitialization(weights, &work)) return false;
+  graph->nodes = work.nodes;
   return true;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -49,6 +50,12 @@ namespace {
 
 double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+double ThreadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 }  // namespace
@@ -201,6 +208,7 @@ int LoopClosureDetector::Verify(const Keyframe& query, const Keyframe& match) co
 
 KeyframeResult LoopClosureDetector::ProcessFeatures(KeyframeFeatures features) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = ThreadCpuSeconds();
   KeyframeResult result;
   const int q = static_cast<int>(keyframes_.size());
   result.index = q;
@@ -296,6 +304,7 @@ KeyframeResult LoopClosureDetector::ProcessFeatures(KeyframeFeatures features) {
   }
   EnforceWorkingMemoryLimit(q);
   result.detection_time_s = Seconds(t0, std::chrono::steady_clock::now());
+  result.detection_cpu_s = ThreadCpuSeconds() - cpu0;
   return result;
 }
 

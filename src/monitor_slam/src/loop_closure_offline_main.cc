@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     monitor_slam::LoopClosureDetector detector(options);
     std::string csv = "query,match,score,accepted\n";
     int accepted = 0, hypotheses = 0;
-    double detection_s = 0.0, max_detection_s = 0.0, feature_s = 0.0;
+    double detection_s = 0.0, detection_cpu_s = 0.0, max_detection_s = 0.0, feature_s = 0.0;
     for (size_t i = 0; i < images.size(); ++i) {
       const cv::Mat image = cv::imread(images[i], cv::IMREAD_GRAYSCALE);
       if (image.empty()) throw monitor_common::InputError(images[i] + ": cannot read image");
@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
       }
       const monitor_slam::KeyframeResult r = detector.Process(image, depth);
       detection_s += r.detection_time_s;
+      detection_cpu_s += r.detection_cpu_s;
       feature_s += r.feature_time_s;
       max_detection_s = std::max(max_detection_s, r.detection_time_s);
       for (const auto& h : r.hypotheses) {
@@ -102,9 +103,10 @@ int main(int argc, char** argv) {
     monitor_common::WriteFileAtomically(out, csv);
     std::printf(
         "%s: %zu images, %d hypotheses, %d accepted loop closures, features %.1f ms/image, "
-        "detection %.1f ms/image (max %.1f ms) -> %s\n",
+        "detection %.1f ms/image wall, %.1f ms CPU (max %.1f ms wall) -> %s\n",
         kTool, images.size(), hypotheses, accepted, 1e3 * feature_s / images.size(),
-        1e3 * detection_s / images.size(), 1e3 * max_detection_s, out.c_str());
+        1e3 * detection_s / images.size(), 1e3 * detection_cpu_s / images.size(),
+        1e3 * max_detection_s, out.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::cerr << kTool << ": " << e.what() << "\n";

@@ -343,7 +343,14 @@ OptimizationResult Optimize(const PoseGraphOptions& options, PoseGraph2* graph) 
   std::map<int, std::array<double, 3>> x;
   {
     PoseGraph2 start_graph = *graph;
-    if (options.initial_guess == "linear") LinearInitialization({}, &start_graph);
+    if (options.initial_guess == "linear") {
+      if (options.robust == "none") {
+        LinearInitialization({}, &start_graph);
+      } else {
+        RobustLinearInitialization(options.loop_min_id_gap, DefaultOutlierChi2(3), 10,
+                                   &start_graph);
+      }
+    }
     for (const auto& [id, p] : start_graph.nodes) x[id] = {p.x, p.y, p.theta};
   }
   std::set<int> fixed = graph->fixed;

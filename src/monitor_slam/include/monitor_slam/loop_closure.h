@@ -100,8 +100,9 @@ struct LoopHypothesis {
 struct KeyframeResult {
   int index = -1;                          // this keyframe's index (0-based, arrival order)
   std::vector<LoopHypothesis> hypotheses;  // best first
-  double detection_time_s = 0.0;           // quantization + scoring + filtering + verification [s]
-  double feature_time_s = 0.0;             // ORB extraction [s]
+  double detection_time_s = 0.0;  // quantization + scoring + filtering + verification, wall [s]
+  double detection_cpu_s = 0.0;   // the same, CPU time of the calling thread [s]
+  double feature_time_s = 0.0;    // ORB extraction [s]
 };
 
 // A keyframe's features, as kept in memory.
