@@ -7,7 +7,8 @@ verify_tls: false                  # check the reader certificate (self-signed b
 preset_id: "monitor_sarfid"        # preset PUT and started by the driver
 configure_preset: true             # false: start an existing preset of that id unchanged
 rf_mode: 4                         # reader RF mode number (see the reader's /api/v1/openapi.json)
-inventory_search_mode: "dual-target"  # single-target | dual-target | single-target-with-suppression
+inventory_search_mode: "dual-target"  # single-target | dual-target | single-target-with-tagfocus |
+                                      # single-target-b-to-a | dual-target-with-b-to-a-select
 inventory_session: 0               # Gen2 session 0..3
 estimated_tag_population: 16
 extra_report_fields: []            # more tagInventory fields: epc xpcHex tid tidHex transmitPowerCdbm pc

@@ -78,7 +78,8 @@ std::string ReaderOptions::Validate() const {
             "must not contain / ? # % or spaces")
       .InRange("rf_mode", rf_mode, 0, 100000)
       .OneOf("inventory_search_mode", inventory_search_mode,
-             {"single-target", "dual-target", "single-target-with-suppression"})
+             {"single-target", "dual-target", "single-target-with-tagfocus", "single-target-b-to-a",
+              "dual-target-with-b-to-a-select"})
       .InRange("inventory_session", inventory_session, 0, 3)
       .InRange("estimated_tag_population", estimated_tag_population, 1, 100000)
       .NonNegative("batch_period_s", batch_period_s)

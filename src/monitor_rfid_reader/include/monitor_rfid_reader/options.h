@@ -112,10 +112,12 @@ struct ReaderOptions {
   bool configure_preset = true;              // PUT the preset from these options before starting it
                                  // (false: start an existing preset of that id as it is)
   int rf_mode = 4;  // reader RF mode number (see the reader's /api/v1/openapi.json)
-  std::string inventory_search_mode = "dual-target";  // single-target | dual-target |
-                                                      // single-target-with-suppression
-  int inventory_session = 0;                          // Gen2 session, 0..3
-  int estimated_tag_population = 16;                  // >= 1
+  std::string inventory_search_mode =
+      "dual-target";                  // single-target | dual-target |
+                                      // single-target-with-tagfocus | single-target-b-to-a |
+                                      // dual-target-with-b-to-a-select
+  int inventory_session = 0;          // Gen2 session, 0..3
+  int estimated_tag_population = 16;  // >= 1
   std::vector<std::string> extra_report_fields =
       {};                        // more tagInventory fields to enable
                                  // (the driver always enables epcHex, antennaPort,
