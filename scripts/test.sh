@@ -6,6 +6,7 @@ source "$(dirname "$0")/env.sh"
 cd "$MONITOR_ROOT"
 status=0
 scripts/check_format.sh || status=1
+/usr/bin/python3 scripts/gen_parameters_doc.py --check || status=1
 scripts/build.sh tests
 rm -rf catkin_ws/build/test_results
 mkdir -p "$ROS_LOG_DIR"
