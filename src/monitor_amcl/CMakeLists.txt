@@ -27,7 +27,7 @@ target_link_libraries(monitor_amcl PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen)
 add_executable(amcl_offline src/amcl_offline_main.cc)
 target_link_libraries(amcl_offline monitor_amcl)
 
-if(mrpt-slam_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/amcl_mrpt_bench_main.cc)
+if(mrpt-slam_FOUND)
   add_executable(amcl_mrpt_bench src/amcl_mrpt_bench_main.cc)
   target_link_libraries(amcl_mrpt_bench monitor_amcl mrpt::slam)
 else()
