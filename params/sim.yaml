@@ -20,10 +20,10 @@ motion:
   step_s: 0.005                   # integration step [s]
 rf:
   channels_hz: [865700000, 866300000, 866900000, 867500000]  # ETSI high-power channels [Hz]
-  channel_dwell_s: 0.4            # time on a channel before hopping [s]
+  channel_dwell_s: 2.0            # time on a channel before hopping [s]
   interrogation_s: 0.01           # one antenna interrogation [s]
   ports: [1, 2, 3, 4]             # antenna ports multiplexed, in order
-  session_persistence_s: 0.7      # mean quiet time of a tag after a read (Gen2 session 1) [s]
+  session_persistence_s: 0.4      # mean quiet time of a tag after a read (Gen2 session 1) [s]
   singulation_probability: 0.5    # chance an answering tag is read in one interrogation
   max_reads_per_interrogation: 4  # reads per interrogation at most
   tx_power_dbm: 31.5              # conducted transmit power [dBm]
@@ -44,8 +44,8 @@ rf:
   clothing_loss_db_per_m: 25.0    # direct ray inside a rack of clothes [dB/m]
   metal_loss_db: 6.0              # detuning at the metal rail [dB]
   metal_near_m: 0.15              # detuning fades out at this distance from the rail [m]
-  shelf_mount_loss_db: 16.0       # mean loss of a tag on a product box [dB]
-  clothing_mount_loss_db: 10.0    # mean loss of a tag on a garment [dB]
+  shelf_mount_loss_db: 24.0       # mean loss of a tag on a product box (calibrated) [dB]
+  clothing_mount_loss_db: 15.0    # mean loss of a tag on a garment [dB]
   mount_loss_std_db: 2.5          # tag-to-tag spread of the mounting loss [dB]
   coupling_loss_db: 0.7           # per neighbour tag closer than lambda/4 [dB]
   coupling_max_db: 4.0            # cap of the coupling loss [dB]

@@ -49,10 +49,10 @@ constexpr int kPhaseSteps = 4096;
 
 struct RfOptions {
   std::vector<double> channels_hz = {865.7e6, 866.3e6, 866.9e6, 867.5e6};  // ETSI channels [Hz]
-  double channel_dwell_s = 0.4;              // time on one channel before hopping [s]
+  double channel_dwell_s = 2.0;              // time on one channel before hopping [s]
   double interrogation_s = 0.010;            // one antenna interrogation [s]
   std::vector<double> ports = {1, 2, 3, 4};  // antenna ports multiplexed, in order
-  double session_persistence_s = 0.7;        // mean quiet time of a tag after a read [s]
+  double session_persistence_s = 0.4;        // mean quiet time of a tag after a read [s]
   double singulation_probability = 0.5;      // chance an answering tag is read in one interrogation
   int max_reads_per_interrogation = 4;       // reads per interrogation at most (Gen2 link rate)
   double tx_power_dbm = 31.5;                // reader conducted transmit power [dBm]
@@ -73,8 +73,8 @@ struct RfOptions {
   double clothing_loss_db_per_m = 25.0;      // along the direct ray inside a rack of clothes [dB/m]
   double metal_loss_db = 6.0;                // detuning of a tag at the metal rail [dB]
   double metal_near_m = 0.15;                // detuning fades out linearly at this distance [m]
-  double shelf_mount_loss_db = 16.0;         // mean loss of a tag on a product box (detuning) [dB]
-  double clothing_mount_loss_db = 10.0;      // mean loss of a tag on a garment [dB]
+  double shelf_mount_loss_db = 24.0;         // mean loss of a tag on a product box (detuning) [dB]
+  double clothing_mount_loss_db = 15.0;      // mean loss of a tag on a garment [dB]
   double mount_loss_std_db = 2.5;            // tag-to-tag spread of the mounting loss [dB]
   double coupling_loss_db = 0.7;             // per neighbour tag closer than lambda/4 [dB]
   double coupling_max_db = 4.0;              // cap of the coupling loss [dB]

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Simulator benchmark: runs sim_export headless on the paper's setups A and B (three rounds,
+# rotating and fixed antennas) and prints, per run, the simulated time, the wall time, the
+# real-time factor and the calibration figures of docs/calibration.md (reads/s, tags detected,
+# reads per tag). SIM_EXPORT overrides the binary (default: scripts/sim_export).
+#   scripts/bench_sim.sh [OUT_DIR]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+out="${1:-$(mktemp -d /tmp/bench_sim.XXXXXX)}"
+tool="${SIM_EXPORT:-$root/scripts/sim_export}"
+echo "bench_sim: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, output in $out"
+for setup in A B; do
+  for antennas in rotating fixed; do
+    dir="$out/${setup}_$antennas"
+    start=$(date +%s.%N)
+    line=$("$tool" --scenario "$root/params/scenarios/shop_$setup.yaml" --out "$dir" --antennas "$antennas")
+    end=$(date +%s.%N)
+    sim_s=$(echo "$line" | sed -n 's/.* \([0-9.]*\) s simulated.*/\1/p')
+    python3 - "$setup" "$antennas" "$sim_s" "$start" "$end" "$line" <<'PY'
+import sys
+setup, antennas, sim_s, start, end, line = sys.argv[1:]
+wall = float(end) - float(start)
+summary = line.split("; ", 1)[1].split(" -> ")[0]
+print("setup %s %-8s: %.1f s simulated in %.1f s wall (%.1fx real time); %s"
+      % (setup, antennas, float(sim_s), wall, float(sim_s) / wall, summary))
+PY
+  done
+done
