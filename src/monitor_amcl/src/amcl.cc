@@ -58,7 +58,10 @@ double LogSumExp(const std::vector<double>& v) {
 }  // namespace
 
 Amcl::Amcl(const AmclOptions& options)
-    : options_(options), beams_(new Beams), rng_(static_cast<uint64_t>(options.seed)) {
+    : options_(options),
+      beams_(new Beams),
+      rng_(static_cast<uint64_t>(options.seed)),
+      normal_(static_cast<uint64_t>(options.seed) * 0x9E3779B97F4A7C15ull + 1) {
   const std::string error = options_.Validate();
   if (!error.empty()) throw std::invalid_argument(error);
   noise_.corrected = options_.odom_model_type == "diff-corrected";
@@ -240,9 +243,15 @@ bool Amcl::PrepareBeams(const LaserScan2D& scan) {
       const double pz = z_hit * std::exp(-d * d * k) + z_rand;
       return static_cast<float>(model == LaserModel::kCube ? pz * pz * pz : std::log(pz));
     };
-    m.score.resize(m.dist.size());
-    for (size_t i = 0; i < m.dist.size(); ++i) m.score[i] = score(m.dist[i]);
     m.off_map_score = score(options_.laser_likelihood_max_dist);
+    const int w = m.grid.width, h = m.grid.height;
+    m.score.assign(static_cast<size_t>(w + 2) * (h + 2), m.off_map_score);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        m.score[static_cast<size_t>(y + 1) * (w + 2) + x + 1] =
+            score(m.dist[static_cast<size_t>(y) * w + x]);
+      }
+    }
     m.score_max_range = max_range;
   }
   return true;
@@ -294,9 +303,12 @@ void Amcl::SensorUpdate() {
   const size_t n = particles_.size();
   scores_.resize(n);
   const float inv_res = static_cast<float>(1.0 / m.grid.resolution_m);
-  const unsigned w = static_cast<unsigned>(m.grid.width), h = static_cast<unsigned>(m.grid.height);
+  const int stride = m.grid.width + 2;
+  // Padded table: grid coordinate g maps to padded index g + 1, clamped into the off-map border,
+  // so the inner loop has no branch.
+  const float max_x = static_cast<float>(m.grid.width + 1),
+              max_y = static_cast<float>(m.grid.height + 1);
   const float* table = m.score.data();
-  const float off = m.off_map_score;
   const float* ex = b.ex.data();
   const float* ey = b.ey.data();
   const int nb = b.n;
@@ -307,19 +319,15 @@ void Amcl::SensorUpdate() {
       continue;
     }
     const double dx = p.x() - m.grid.origin_x_m, dy = p.y() - m.grid.origin_y_m;
-    const float px = static_cast<float>(m.cos_o * dx + m.sin_o * dy) * inv_res;
-    const float py = static_cast<float>(-m.sin_o * dx + m.cos_o * dy) * inv_res;
+    const float px = static_cast<float>(m.cos_o * dx + m.sin_o * dy) * inv_res + 1.0f;
+    const float py = static_cast<float>(-m.sin_o * dx + m.cos_o * dy) * inv_res + 1.0f;
     const double th = p.z() - m.grid.origin_yaw_rad;
     const float c = static_cast<float>(std::cos(th)), s = static_cast<float>(std::sin(th));
     float sum = 0.0f;
     for (int j = 0; j < nb; ++j) {
-      const float gx = px + c * ex[j] - s * ey[j];
-      const float gy = py + s * ex[j] + c * ey[j];
-      const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
-      sum += (static_cast<unsigned>(ix) < w && static_cast<unsigned>(iy) < h && gx >= 0.0f &&
-              gy >= 0.0f)
-                 ? table[static_cast<size_t>(iy) * w + ix]
-                 : off;
+      const float gx = std::min(std::max(px + c * ex[j] - s * ey[j], 0.0f), max_x);
+      const float gy = std::min(std::max(py + s * ex[j] + c * ey[j], 0.0f), max_y);
+      sum += table[static_cast<int>(gy) * stride + static_cast<int>(gx)];
     }
     scores_[i] =
         model == LaserModel::kCube ? std::log(1.0 + sum) : sum / options_.laser_beam_correlation;
@@ -329,7 +337,7 @@ void Amcl::SensorUpdate() {
   std::vector<double> prior(n);
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(scores_[i])) scores_[i] = -std::numeric_limits<double>::infinity();
-    prior[i] = std::log(std::max(particles_[i].weight, 1e-300)) + scores_[i];
+    prior[i] = log_weights_[i] + scores_[i];  // log_weights_ is normalized here
     log_weights_[i] += scores_[i];
   }
   const double log_avg = LogSumExp(prior);
@@ -366,7 +374,7 @@ void Amcl::SensorUpdate() {
 void Amcl::MotionUpdate(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   const OdometryStep step = DecomposeOdometry(from, to);
   const Eigen::Vector3d std = MotionStd(step, noise_);
-  for (Particle& p : particles_) p.pose = SampleMotion(p.pose, step, std, &rng_);
+  for (Particle& p : particles_) p.pose = SampleMotion(p.pose, step, std, &normal_);
 }
 
 void Amcl::Resample() {

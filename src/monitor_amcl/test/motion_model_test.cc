@@ -23,13 +23,31 @@ TEST(MotionModelTest, DecomposeForwardBackwardAndInPlace) {
 }
 
 TEST(MotionModelTest, NoiseFreeSampleIsTheOdometry) {
-  std::mt19937_64 rng(1);
+  NormalSampler rng(1);
   const Eigen::Vector3d a(1, 2, 0.3), b(2.5, 1.0, -0.7);
   const OdometryStep s = DecomposeOdometry(a, b);
   const Eigen::Vector3d p = SampleMotion(a, s, Eigen::Vector3d::Zero(), &rng);
   EXPECT_NEAR(p.x(), b.x(), 1e-12);
   EXPECT_NEAR(p.y(), b.y(), 1e-12);
   EXPECT_NEAR(monitor_common::WrapAngle(p.z() - b.z()), 0.0, 1e-12);
+}
+
+TEST(MotionModelTest, NormalSamplerMoments) {
+  NormalSampler normal(3);
+  const int n = 200000;
+  double s1 = 0, s2 = 0, s4 = 0, mx = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = normal();
+    s1 += z;
+    s2 += z * z;
+    s4 += z * z * z * z;
+    mx = std::max(mx, std::abs(z));
+  }
+  EXPECT_NEAR(s1 / n, 0.0, 0.01);
+  EXPECT_NEAR(s2 / n, 1.0, 0.01);
+  EXPECT_NEAR(s4 / n, 3.0, 0.1);  // kurtosis of a normal
+  EXPECT_LT(mx, 3.7);
+  EXPECT_GT(mx, 3.0);
 }
 
 TEST(MotionModelTest, SampleStatisticsMatchTheModel) {
@@ -42,7 +60,7 @@ TEST(MotionModelTest, SampleStatisticsMatchTheModel) {
   const Eigen::Vector3d std = MotionStd(s, noise);
   EXPECT_NEAR(std.y(), std::sqrt(0.04 * 1.0 + 0.02 * (0.0 + 0.16)), 1e-12);
   EXPECT_NEAR(std.z(), std::sqrt(0.05 * 0.16 + 0.01 * 1.0), 1e-12);
-  std::mt19937_64 rng(42);
+  NormalSampler rng(42);
   const int n = 20000;
   double sx = 0, sxx = 0, sa = 0, saa = 0;
   for (int i = 0; i < n; ++i) {

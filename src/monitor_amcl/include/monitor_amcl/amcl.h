@@ -139,6 +139,7 @@ class Amcl {
   std::unique_ptr<Map> map_;
   std::unique_ptr<Beams> beams_;
   std::mt19937_64 rng_;
+  NormalSampler normal_;
   std::vector<Particle> particles_;
   std::vector<double> log_weights_;
   std::vector<double> scores_;

@@ -11,6 +11,7 @@
 #ifndef MONITOR_AMCL_MOTION_MODEL_H_
 #define MONITOR_AMCL_MOTION_MODEL_H_
 
+#include <cstdint>
 #include <random>
 
 #include <Eigen/Core>
@@ -33,9 +34,23 @@ struct MotionNoise {
 // Standard deviations of (rot1, trans, rot2) for a step.
 Eigen::Vector3d MotionStd(const OdometryStep& step, const MotionNoise& noise);
 
+// Fast standard normal samples: inverse-CDF table (4096 quantiles, linear interpolation) driven
+// by a 64-bit Mersenne twister, two samples per draw; the tails are cut at about 3.7 sigma (the
+// 1/8192 quantile), which a motion model does not miss. Deterministic for a seed.
+class NormalSampler {
+ public:
+  explicit NormalSampler(uint64_t seed) : rng_(seed) {}
+  double operator()();
+
+ private:
+  std::mt19937_64 rng_;
+  uint64_t bits_ = 0;
+  bool have_half_ = false;
+};
+
 // Moves a particle pose (x, y, theta in the map frame) by a noisy sample of the step.
 Eigen::Vector3d SampleMotion(const Eigen::Vector3d& pose, const OdometryStep& step,
-                             const Eigen::Vector3d& std, std::mt19937_64* rng);
+                             const Eigen::Vector3d& std, NormalSampler* normal);
 
 }  // namespace monitor_amcl
 
