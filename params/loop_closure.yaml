@@ -6,7 +6,7 @@ hash_tables: 8               # LSH tables of the vocabulary
 hash_bits: 13                # bits per LSH key
 recent_exclusion: 10         # keyframes just before the query not considered
 max_hypotheses: 5            # hypotheses reported per keyframe
-min_score: 0.12              # tf-idf cosine similarity to be a hypothesis [0, 1]
+min_score: 0.05              # tf-idf cosine similarity to be a hypothesis [0, 1]
 temporal_consistency: 1      # previous keyframes that must agree
 temporal_window: 3           # agreement distance between matches [keyframes]
 max_verifications: 3         # candidates verified geometrically per keyframe

@@ -7,6 +7,42 @@
 
 namespace monitor_slam {
 
+namespace {
+
+// The hot loop of the vocabulary: with the CPU's popcount instruction when it has one (runtime
+// dispatch: the Debian baseline x86-64 does not assume it; the builtin alone is a library call).
+template <class Candidates>
+inline void NearestOf(const Candidates& candidates, const std::vector<Descriptor>& words,
+                      const Descriptor& d, int* best, int* best_distance) {
+  for (int w : candidates) {
+    const Descriptor& c = words[w];
+    const int dist = __builtin_popcountll(d[0] ^ c[0]) + __builtin_popcountll(d[1] ^ c[1]) +
+                     __builtin_popcountll(d[2] ^ c[2]) + __builtin_popcountll(d[3] ^ c[3]);
+    if (dist < *best_distance) {
+      *best_distance = dist;
+      *best = w;
+    }
+  }
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+__attribute__((target("popcnt"))) void NearestOfPopcnt(const std::vector<int>& candidates,
+                                                       const std::vector<Descriptor>& words,
+                                                       const Descriptor& d, int* best,
+                                                       int* best_distance) {
+  NearestOf(candidates, words, d, best, best_distance);
+}
+const bool kHasPopcnt = __builtin_cpu_supports("popcnt");
+#else
+void NearestOfPopcnt(const std::vector<int>& candidates, const std::vector<Descriptor>& words,
+                     const Descriptor& d, int* best, int* best_distance) {
+  NearestOf(candidates, words, d, best, best_distance);
+}
+const bool kHasPopcnt = false;
+#endif
+
+}  // namespace
+
 int HammingDistance(const Descriptor& a, const Descriptor& b) {
   return __builtin_popcountll(a[0] ^ b[0]) + __builtin_popcountll(a[1] ^ b[1]) +
          __builtin_popcountll(a[2] ^ b[2]) + __builtin_popcountll(a[3] ^ b[3]);
@@ -40,12 +76,10 @@ int BinaryVocabulary::Find(const Descriptor& d) const {
   for (size_t t = 0; t < tables_.size(); ++t) {
     const auto it = tables_[t].find(Key(static_cast<int>(t), d));
     if (it == tables_[t].end()) continue;
-    for (int w : it->second) {
-      const int dist = HammingDistance(d, words_[w]);
-      if (dist < best_distance) {
-        best_distance = dist;
-        best = w;
-      }
+    if (kHasPopcnt) {
+      NearestOfPopcnt(it->second, words_, d, &best, &best_distance);
+    } else {
+      NearestOf(it->second, words_, d, &best, &best_distance);
     }
   }
   return best;

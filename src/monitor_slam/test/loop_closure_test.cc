@@ -8,6 +8,17 @@
 namespace monitor_slam {
 namespace {
 
+// Half-size frames keep the tests fast: 320 x 240, 40 px cells, 40 px steps.
+CorridorOptions Small(uint32_t seed = 1) {
+  CorridorOptions c;
+  c.width_px = 320;
+  c.height_px = 240;
+  c.cell_px = 40;
+  c.world_seed = seed;
+  return c;
+}
+constexpr int kStep = 40;
+
 // 30 frames along a textured wall (80 px steps, 640 px frames), then frames 5..16 re-visited with
 // perspective warps, gain changes and noise.
 struct Sequence {
@@ -18,18 +29,18 @@ struct Sequence {
 Sequence MakeSequence(const CorridorOptions& corridor) {
   Sequence s;
   for (int i = 0; i < 30; ++i) {
-    s.images.push_back(CorridorFrame(corridor, i * 80));
+    s.images.push_back(CorridorFrame(corridor, i * kStep));
     s.truth.push_back(-1);
   }
   for (int i = 5; i <= 16; ++i) {
-    s.images.push_back(Revisit(s.images[i], 100 + i));
+    s.images.push_back(Revisit(s.images[i], 100 + i, 10.0));
     s.truth.push_back(i);
   }
   return s;
 }
 
 TEST(LoopClosureTest, KnownLoopIsFoundAndVerifiedWithoutFalseAcceptance) {
-  const Sequence s = MakeSequence(CorridorOptions());
+  const Sequence s = MakeSequence(Small());
   LoopClosureDetector detector{LoopClosureOptions()};
   int accepted_true = 0, accepted_false = 0, revisits = 0;
   for (size_t i = 0; i < s.images.size(); ++i) {
@@ -63,12 +74,11 @@ TEST(LoopClosureTest, SingleAliasedViewIsRejectedByTemporalConsistency) {
   // One frame identical to an earlier one, surrounded by frames of another place: the appearance
   // score is high and geometry verifies, but no neighbour agrees.
   LoopClosureDetector detector{LoopClosureOptions()};
-  CorridorOptions a, b;
-  b.world_seed = 77;
+  const CorridorOptions a = Small(), b = Small(77);
   std::vector<cv::Mat> images;
-  for (int i = 0; i < 15; ++i) images.push_back(CorridorFrame(a, i * 80));
-  for (int i = 0; i < 15; ++i) images.push_back(CorridorFrame(b, i * 80));
-  images[22] = Revisit(images[3], 5);
+  for (int i = 0; i < 15; ++i) images.push_back(CorridorFrame(a, i * kStep));
+  for (int i = 0; i < 15; ++i) images.push_back(CorridorFrame(b, i * kStep));
+  images[22] = Revisit(images[3], 5, 10.0);
   for (size_t i = 0; i < images.size(); ++i) {
     const KeyframeResult r = detector.Process(images[i]);
     if (i == 22) {
@@ -85,16 +95,16 @@ TEST(LoopClosureTest, WorkingMemoryIsBoundedAndRetrievalWorks) {
   o.working_memory_size = 12;
   o.recent_exclusion = 3;
   LoopClosureDetector detector(o);
-  CorridorOptions c;
+  const CorridorOptions c = Small();
   std::vector<cv::Mat> images;
-  for (int i = 0; i < 40; ++i) images.push_back(CorridorFrame(c, i * 80));
+  for (int i = 0; i < 40; ++i) images.push_back(CorridorFrame(c, i * kStep));
   for (size_t i = 0; i < images.size(); ++i) {
     detector.Process(images[i]);
     EXPECT_LE(detector.working_memory_size(), 12u);
   }
   EXPECT_EQ(detector.num_keyframes(), 40u);
   // Frames 0..20 are in long-term memory: a re-visit of frame 2 is not found...
-  KeyframeResult r = detector.Process(Revisit(images[2], 1));
+  KeyframeResult r = detector.Process(Revisit(images[2], 1, 10.0));
   for (const auto& h : r.hypotheses) EXPECT_GT(h.match, 20);
   const size_t active_before = detector.vocabulary().num_active_words();
   EXPECT_LT(active_before, detector.vocabulary().num_words());  // LTM words left the tables
@@ -102,18 +112,18 @@ TEST(LoopClosureTest, WorkingMemoryIsBoundedAndRetrievalWorks) {
 
 TEST(LoopClosureTest, PnpVerificationWithDepth) {
   LoopClosureOptions o;
-  o.fx = o.fy = 500.0;
-  o.cx = 320.0;
-  o.cy = 240.0;
+  o.fx = o.fy = 250.0;
+  o.cx = 160.0;
+  o.cy = 120.0;
   o.temporal_consistency = 0;
   LoopClosureDetector detector(o);
-  CorridorOptions c;
+  const CorridorOptions c = Small();
   // A flat wall 2 m in front of the camera: depth 2 m everywhere (raw 10000 at scale 5000).
-  const cv::Mat depth(480, 640, CV_16U, cv::Scalar(10000));
+  const cv::Mat depth(240, 320, CV_16U, cv::Scalar(10000));
   std::vector<cv::Mat> images;
-  for (int i = 0; i < 14; ++i) images.push_back(CorridorFrame(c, i * 80));
+  for (int i = 0; i < 14; ++i) images.push_back(CorridorFrame(c, i * kStep));
   for (const auto& im : images) detector.Process(im, depth);
-  const KeyframeResult r = detector.Process(Revisit(images[1], 3, 6.0), depth);
+  const KeyframeResult r = detector.Process(Revisit(images[1], 3, 3.0), depth);
   ASSERT_FALSE(r.hypotheses.empty());
   EXPECT_EQ(r.hypotheses[0].match, 1);
   EXPECT_TRUE(r.hypotheses[0].accepted);

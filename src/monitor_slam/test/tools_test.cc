@@ -90,10 +90,13 @@ TEST(LoopClosureOfflineToolTest, NaturalOrderAndCsv) {
   const fs::path dir = fs::path(testing::TempDir()) / "lc_images";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  CorridorOptions corridor;
+  CorridorOptions corridor;  // half size: fast
+  corridor.width_px = 320;
+  corridor.height_px = 240;
+  corridor.cell_px = 40;
   std::vector<cv::Mat> frames;
-  for (int i = 0; i < 24; ++i) frames.push_back(CorridorFrame(corridor, i * 80));
-  for (int i = 2; i <= 9; ++i) frames.push_back(Revisit(frames[i], 50 + i));
+  for (int i = 0; i < 24; ++i) frames.push_back(CorridorFrame(corridor, i * 40));
+  for (int i = 2; i <= 9; ++i) frames.push_back(Revisit(frames[i], 50 + i, 10.0));
   // Names whose lexicographic order differs from the natural one.
   for (size_t i = 0; i < frames.size(); ++i) {
     cv::imwrite((dir / (std::to_string(i) + ".png")).string(), frames[i]);

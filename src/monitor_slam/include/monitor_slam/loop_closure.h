@@ -45,7 +45,7 @@ struct LoopClosureOptions {
   int hash_bits = 13;                // bits per LSH key [-], 1..24
   int recent_exclusion = 10;         // keyframes just before the query not considered [-], >= 1
   int max_hypotheses = 5;            // hypotheses reported per keyframe [-], >= 1
-  double min_score = 0.12;           // tf-idf cosine similarity to be a hypothesis [-], [0, 1]
+  double min_score = 0.05;           // tf-idf cosine similarity to be a hypothesis [-], [0, 1]
   int temporal_consistency = 1;      // previous keyframes that must agree [-], >= 0
   int temporal_window = 3;           // agreement distance between matches [keyframes], >= 0
   int max_verifications = 3;         // candidates verified geometrically per keyframe [-], >= 1
