@@ -193,9 +193,10 @@ int Run(int argc, char** argv) {
   if (estimate.empty()) {
     WriteFileAtomically(out + "/antenna_poses.csv", sink.poses_);
   } else {
-    // Antenna poses from the estimated base trajectory, at its own stamps (within the run).
+    // Antenna poses from the estimated base trajectory, at its own stamps within the run.
     std::string est = "t,antenna,x,y,z,qx,qy,qz,qw\n";
     for (const auto& p : estimate.poses()) {
+      if (p.t_s < 0.0 || p.t_s > sim.time_s() + 1e-9) continue;  // outside the run
       for (int port = 1; port <= 4; ++port) {
         const auto arm = monitor_common::AntennaByPort(port).arm;
         AppendAntennaPose(&est, p.t_s, port,
