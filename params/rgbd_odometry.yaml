@@ -9,11 +9,13 @@ pyramid_levels: 3            # ORB pyramid levels
 scale_factor: 1.2            # ORB pyramid scale factor
 min_depth_m: 0.2             # depth below this is invalid [m]
 max_depth_m: 6.0             # depth above this is invalid [m]
+max_depth_step_ratio: 0.03   # a feature whose depth within +-2 px differs by more (x depth) has none
 # Matching
 max_descriptor_distance: 64  # Hamming distance accepted for a match [bits]
 ratio_test: 0.85             # best / second-best descriptor distance must be below this
 search_radius_px: 30.0       # guided search window around the predicted projection [px]
 min_matches: 25              # fewer guided matches fall back to brute-force matching
+rematch_radius_px: 0.0       # re-match the map around the estimated pose (0 = off) [px]
 # Pose
 ransac_iterations: 100       # PnP RANSAC iterations
 ransac_reprojection_px: 3.0  # PnP RANSAC inlier threshold [px]
@@ -23,11 +25,12 @@ refinement:
   max_iterations: 10         # Gauss-Newton iterations
   huber_px: 1.5              # Huber threshold on the reprojection error [px]
   min_update_norm: 1.0e-7    # stop when the update is smaller [m or rad]
+  depth_noise_per_m: 0.003   # depth sigma = this * z^2 [1/m]; 0 disables the depth term
 # Local map
-max_map_points: 2500         # local map cap (least recently seen points dropped)
+max_map_points: 1000         # local map cap (least recently seen points dropped)
 keyframe_translation_m: 0.05 # keyframe when moved this far from the last one [m]
 keyframe_rotation_deg: 5.0   # ... or turned this much [deg]
-keyframe_inlier_ratio: 0.5   # ... or inliers / map points in view below this
+keyframe_inlier_ratio: 0.5   # ... or inliers below this times those of the last keyframe
 # Safety
 max_speed_m_s: 3.0           # faster estimated motion is a jump: rejected [m/s]
 max_angular_speed_deg_s: 720.0  # faster estimated rotation is rejected [deg/s]

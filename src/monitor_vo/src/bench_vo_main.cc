@@ -1,9 +1,9 @@
-// bench_vo [--tum DIR] [--open3d DIR]: our RGB-D odometry and OpenCV contrib's
-// cv::rgbd::RgbdOdometry (frame to frame, default parameters) side by side in one process on the
-// same frames, on one thread (cv::setNumThreads(1)). Prints ATE / RPE (TUM definitions) on the
-// TUM sequence, per-pair relative errors on the Open3D frames, and the median time per frame of
-// both with their ratio. Defaults: $MONITOR_DATA/tum_fr1_rpy_first100 and $MONITOR_DATA/open3d_rgbd
-// (MONITOR_DATA defaults to ../shared/data).
+// bench_vo [--tum DIR] [--open3d DIR] [--params F.yaml] [--camera cam.yaml]: our RGB-D odometry and
+// OpenCV contrib's cv::rgbd::RgbdOdometry (frame to frame, default parameters) side by side in one
+// process on the same frames, on one thread (cv::setNumThreads(1)). Prints ATE / RPE (TUM
+// definitions) on the TUM sequence, per-pair relative errors on the Open3D frames, and the median
+// time per frame of both with their ratio. Defaults: $MONITOR_DATA/tum_fr1_rpy_first100 and
+// $MONITOR_DATA/open3d_rgbd (MONITOR_DATA defaults to ../shared/data).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -28,6 +28,9 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+monitor_vo::RgbdOdometryOptions g_options;  // --params, else the defaults
+monitor_vo::CameraOptions g_camera;         // --camera (TUM sequence only), else TUM fr1
 
 struct Frame {
   double t_s;
@@ -75,7 +78,7 @@ std::vector<Eigen::Isometry3d> RunOurs(const std::vector<Frame>& frames,
                                        const monitor_vo::CameraOptions& camera,
                                        std::vector<double>* times_ms, std::vector<bool>* valid,
                                        int* lost) {
-  monitor_vo::RgbdOdometry odometry(camera, monitor_vo::RgbdOdometryOptions());
+  monitor_vo::RgbdOdometry odometry(camera, g_options);
   std::vector<Eigen::Isometry3d> poses;
   *lost = 0;
   for (const Frame& f : frames) {
@@ -103,7 +106,7 @@ int BenchTum(const std::string& dir) {
   const auto pairs =
       monitor_vo::AssociateRgbd(monitor_vo::ReadTumList(dir + "/rgb.txt", dir),
                                 monitor_vo::ReadTumList(dir + "/depth.txt", dir), 0.02);
-  const monitor_vo::CameraOptions camera;  // TUM fr1 intrinsics, 5000 per metre
+  const monitor_vo::CameraOptions camera = g_camera;  // default: TUM fr1, 5000 per metre
   std::vector<Frame> frames;
   for (const auto& p : pairs) {
     Frame f;
@@ -218,21 +221,29 @@ int BenchOpen3d(const std::string& dir) {
 int main(int argc, char** argv) {
   const char* env = std::getenv("MONITOR_DATA");
   const std::string data = env ? env : "../shared/data";
-  std::string tum = data + "/tum_fr1_rpy_first100", open3d = data + "/open3d_rgbd";
+  std::string tum = data + "/tum_fr1_rpy_first100", open3d = data + "/open3d_rgbd", params, camera;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     if (key == "--tum") {
       tum = argv[i + 1];
     } else if (key == "--open3d") {
       open3d = argv[i + 1];
+    } else if (key == "--params") {
+      params = argv[i + 1];
+    } else if (key == "--camera") {
+      camera = argv[i + 1];
     } else {
       std::cerr << "bench_vo: unknown argument '" << key << "' (usage: bench_vo [--tum DIR] "
-                << "[--open3d DIR])\n";
+                << "[--open3d DIR] [--params F.yaml] [--camera cam.yaml])\n";
       return 2;
     }
   }
   cv::setNumThreads(1);
   try {
+    if (!camera.empty()) g_camera = monitor_vo::LoadCameraYaml(camera);
+    if (!params.empty()) {
+      g_options = monitor_common::OptionsFromYamlFile<monitor_vo::RgbdOdometryOptions>(params);
+    }
     BenchTum(tum);
     BenchOpen3d(open3d);
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@ std::string PoseRefinementOptions::Validate() const {
       .InRange("max_iterations", max_iterations, 1, 1000)
       .Positive("huber_px", huber_px)
       .NonNegative("min_update_norm", min_update_norm)
+      .NonNegative("depth_noise_per_m", depth_noise_per_m)
       .error();
 }
 
@@ -26,8 +27,17 @@ double HuberWeight(double e, double k) { return e <= k ? 1.0 : k / e; }
 
 double TotalCost(const CameraOptions& camera, const Eigen::Isometry3d& T,
                  const std::vector<Eigen::Vector3d>& p_world,
-                 const std::vector<Eigen::Vector2d>& uv, double k) {
+                 const std::vector<Eigen::Vector2d>& uv, const std::vector<double>& depth_m,
+                 double depth_noise, double k) {
   double cost = 0.0;
+  if (depth_noise > 0) {
+    for (size_t i = 0; i < depth_m.size(); ++i) {
+      double r;
+      if (DepthResidual(depth_noise, T, p_world[i], depth_m[i], &r, nullptr)) {
+        cost += HuberCost(std::fabs(r), k);
+      }
+    }
+  }
   for (size_t i = 0; i < p_world.size(); ++i) {
     const Eigen::Vector3d p = T * p_world[i];
     if (p.z() <= 1e-6) {
@@ -62,6 +72,18 @@ Eigen::Isometry3d ExpSe3(const Eigen::Matrix<double, 6, 1>& delta) {
   return T;
 }
 
+bool DepthResidual(double depth_noise_per_m, const Eigen::Isometry3d& T_cam_world,
+                   const Eigen::Vector3d& p_world, double depth_m, double* residual,
+                   Eigen::Matrix<double, 1, 6>* jacobian) {
+  if (depth_m <= 0 || depth_noise_per_m <= 0) return false;
+  const Eigen::Vector3d p = T_cam_world * p_world;
+  if (p.z() <= 1e-6) return false;
+  const double scale = 1.0 / (depth_noise_per_m * depth_m * depth_m);
+  *residual = (p.z() - depth_m) * scale;
+  if (jacobian) *jacobian << 0, 0, scale, scale * p.y(), -scale * p.x(), 0;
+  return true;
+}
+
 bool ReprojectionResidual(const CameraOptions& camera, const Eigen::Isometry3d& T_cam_world,
                           const Eigen::Vector3d& p_world, const Eigen::Vector2d& uv_observed,
                           Eigen::Vector2d* residual, Eigen::Matrix<double, 2, 6>* jacobian) {
@@ -83,12 +105,12 @@ bool ReprojectionResidual(const CameraOptions& camera, const Eigen::Isometry3d& 
 
 RefinementResult RefinePose(const CameraOptions& camera, const PoseRefinementOptions& options,
                             const std::vector<Eigen::Vector3d>& p_world,
-                            const std::vector<Eigen::Vector2d>& uv,
-                            const Eigen::Isometry3d& T_init) {
+                            const std::vector<Eigen::Vector2d>& uv, const Eigen::Isometry3d& T_init,
+                            const std::vector<double>& depth_m) {
   RefinementResult result;
   result.T_cam_world = T_init;
   const double k = options.huber_px;
-  double cost = TotalCost(camera, T_init, p_world, uv, k);
+  double cost = TotalCost(camera, T_init, p_world, uv, depth_m, options.depth_noise_per_m, k);
   result.initial_cost = cost;
   Eigen::Matrix<double, 6, 6> H;
   Eigen::Matrix<double, 6, 1> b;
@@ -103,6 +125,17 @@ RefinementResult RefinePose(const CameraOptions& camera, const PoseRefinementOpt
       H.noalias() += w * J.transpose() * J;
       b.noalias() += w * J.transpose() * r;
     }
+    for (size_t i = 0; i < depth_m.size(); ++i) {
+      double r;
+      Eigen::Matrix<double, 1, 6> J;
+      if (!DepthResidual(options.depth_noise_per_m, result.T_cam_world, p_world[i], depth_m[i], &r,
+                         &J)) {
+        continue;
+      }
+      const double w = HuberWeight(std::fabs(r), k);
+      H.noalias() += w * J.transpose() * J;
+      b.noalias() += w * J.transpose() * r;
+    }
     result.information = H;
     Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(H);
     if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) break;
@@ -111,7 +144,8 @@ RefinementResult RefinePose(const CameraOptions& camera, const PoseRefinementOpt
     bool improved = false;
     for (int halving = 0; halving < 4 && !improved; ++halving) {
       const Eigen::Isometry3d candidate = ExpSe3(delta) * result.T_cam_world;
-      const double candidate_cost = TotalCost(camera, candidate, p_world, uv, k);
+      const double candidate_cost =
+          TotalCost(camera, candidate, p_world, uv, depth_m, options.depth_noise_per_m, k);
       if (candidate_cost <= cost) {
         result.T_cam_world = candidate;
         cost = candidate_cost;

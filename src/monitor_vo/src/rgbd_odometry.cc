@@ -23,10 +23,12 @@ std::string RgbdOdometryOptions::Validate() const {
       .InRange("scale_factor", scale_factor, 1.01, 2.0)
       .NonNegative("min_depth_m", min_depth_m)
       .That(max_depth_m > min_depth_m, "max_depth_m", "must be greater than min_depth_m")
+      .InRange("max_depth_step_ratio", max_depth_step_ratio, 0, 1)
       .InRange("max_descriptor_distance", max_descriptor_distance, 1, 256)
       .That(ratio_test > 0 && ratio_test <= 1, "ratio_test", "must be in (0, 1]")
       .Positive("search_radius_px", search_radius_px)
       .InRange("min_matches", min_matches, 6, 100000)
+      .NonNegative("rematch_radius_px", rematch_radius_px)
       .InRange("ransac_iterations", ransac_iterations, 1, 100000)
       .Positive("ransac_reprojection_px", ransac_reprojection_px)
       .InRange("min_inliers", min_inliers, 6, 100000)
@@ -114,6 +116,7 @@ struct RgbdOdometry::Impl {
   bool last_ok = false;
   int lost_count = 0;
   long frame_index = 0;
+  double keyframe_support = 0;  // inliers at the last keyframe
   Eigen::Isometry3d reset_pose = Eigen::Isometry3d::Identity();
 
   Impl(const CameraOptions& c, const RgbdOdometryOptions& o) : camera(c), options(o) {
@@ -160,6 +163,23 @@ struct RgbdOdometry::Impl {
     return d;
   }
 
+  // Depth at a feature, rejected (-1) at a depth discontinuity: corners often sit on object
+  // borders, where the centre pixel may belong to the background or be a mixed reading.
+  double StableDepthAt(const cv::Mat& depth, int x, int y) const {
+    const double d = DepthAt(depth, x, y);
+    if (d <= 0 || options.max_depth_step_ratio <= 0) return d;
+    const double max_step = options.max_depth_step_ratio * d;
+    for (int dy = -2; dy <= 2; dy += 2) {
+      for (int dx = -2; dx <= 2; dx += 2) {
+        const int xx = std::clamp(x + dx, 0, depth.cols - 1);
+        const int yy = std::clamp(y + dy, 0, depth.rows - 1);
+        const double n = DepthAt(depth, xx, yy);
+        if (n <= 0 || std::fabs(n - d) > max_step) return -1.0;
+      }
+    }
+    return d;
+  }
+
   void Extract(const cv::Mat& grey, const cv::Mat& depth, Frame* f) {
     std::vector<cv::KeyPoint> all;
     orb->detect(grey, all);
@@ -202,7 +222,7 @@ struct RgbdOdometry::Impl {
       f->uv[i] = Eigen::Vector2d(undist[i].x, undist[i].y);
       const int x = std::clamp(static_cast<int>(std::lround(pts[i].x)), 0, depth.cols - 1);
       const int y = std::clamp(static_cast<int>(std::lround(pts[i].y)), 0, depth.rows - 1);
-      f->depth_m[i] = DepthAt(depth, x, y);
+      f->depth_m[i] = StableDepthAt(depth, x, y);
     }
     f->cells_x = (camera.width + f->cell_size - 1) / f->cell_size;
     f->cells_y = (camera.height + f->cell_size - 1) / f->cell_size;
@@ -311,13 +331,47 @@ struct RgbdOdometry::Impl {
   }
 
   // PnP RANSAC + robust refinement. Returns false (with a message) when the pose is not usable.
-  bool EstimatePose(const Frame& f, const std::vector<std::pair<int, int>>& matches,
+  // Refines T on the matches listed in *inl (two passes), then re-selects the inliers among all
+  // matches: reprojection below inlier_px and, where measured, depth within 3 sigma-equivalents.
+  void RefineAndSelect(const Frame& f, const std::vector<std::pair<int, int>>& matches,
+                       Eigen::Isometry3d* T, std::vector<int>* inl,
+                       RefinementResult* refined) const {
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<Eigen::Vector3d> pw;
+      std::vector<Eigen::Vector2d> uv;
+      std::vector<double> depth;
+      for (int k : *inl) {
+        pw.push_back(map[matches[k].first].p_world);
+        uv.push_back(f.uv[matches[k].second]);
+        depth.push_back(f.depth_m[matches[k].second]);
+      }
+      *refined = RefinePose(camera, options.refinement, pw, uv, *T, depth);
+      *T = refined->T_cam_world;
+      inl->clear();
+      for (size_t k = 0; k < matches.size(); ++k) {
+        const Eigen::Vector3d& p_world = map[matches[k].first].p_world;
+        const Eigen::Vector3d p = *T * p_world;
+        if (p.z() <= 0) continue;
+        if ((camera.Project(p) - f.uv[matches[k].second]).norm() >= options.inlier_px) continue;
+        double rz;
+        if (DepthResidual(options.refinement.depth_noise_per_m, *T, p_world,
+                          f.depth_m[matches[k].second], &rz, nullptr) &&
+            std::fabs(rz) > 3.0 * options.inlier_px) {
+          continue;
+        }
+        inl->push_back(static_cast<int>(k));
+      }
+    }
+  }
+
+  bool EstimatePose(const Frame& f, std::vector<std::pair<int, int>>* matches_io,
                     const Eigen::Isometry3d& T_cam_world_guess, bool use_guess,
                     Eigen::Isometry3d* T_cam_world, std::vector<int>* inlier_matches,
                     Eigen::Matrix<double, 6, 6>* information, std::string* message) const {
+    std::vector<std::pair<int, int>>* matches = matches_io;
     std::vector<cv::Point3f> obj;
     std::vector<cv::Point2f> img;
-    for (const auto& [m, i] : matches) {
+    for (const auto& [m, i] : *matches) {
       const Eigen::Vector3d& p = map[m].p_world;
       obj.emplace_back(float(p.x()), float(p.y()), float(p.z()));
       img.emplace_back(float(f.uv[i].x()), float(f.uv[i].y()));
@@ -338,7 +392,7 @@ struct RgbdOdometry::Impl {
                                        ransac_inliers, cv::SOLVEPNP_EPNP);
     if (!ok || static_cast<int>(ransac_inliers.size()) < options.min_inliers) {
       *message = "PnP RANSAC found " + std::to_string(ransac_inliers.size()) + " inliers of " +
-                 std::to_string(matches.size()) + " matches";
+                 std::to_string(matches->size()) + " matches";
       return false;
     }
     cv::Mat R;
@@ -352,21 +406,23 @@ struct RgbdOdometry::Impl {
     T.translation() = te;
     std::vector<int> inl = ransac_inliers;
     RefinementResult refined;
-    for (int pass = 0; pass < 2; ++pass) {
-      std::vector<Eigen::Vector3d> pw;
-      std::vector<Eigen::Vector2d> uv;
-      for (int k : inl) {
-        pw.push_back(map[matches[k].first].p_world);
-        uv.push_back(f.uv[matches[k].second]);
-      }
-      refined = RefinePose(camera, options.refinement, pw, uv, T);
-      T = refined.T_cam_world;
-      inl.clear();
-      for (size_t k = 0; k < matches.size(); ++k) {
-        const Eigen::Vector3d p = T * map[matches[k].first].p_world;
-        if (p.z() <= 0) continue;
-        if ((camera.Project(p) - f.uv[matches[k].second]).norm() < options.inlier_px) {
-          inl.push_back(int(k));
+    RefineAndSelect(f, *matches, &T, &inl, &refined);
+    if (options.rematch_radius_px > 0) {
+      // Second pass: the whole map re-projected with the estimated pose, matched in a tight window.
+      int in_view = 0;
+      std::vector<std::pair<int, int>> rematched =
+          GuidedMatch(f, T, options.rematch_radius_px, &in_view);
+      if (rematched.size() >= inl.size()) {
+        std::vector<int> all(rematched.size());
+        std::iota(all.begin(), all.end(), 0);
+        Eigen::Isometry3d T2 = T;
+        RefinementResult refined2;
+        RefineAndSelect(f, rematched, &T2, &all, &refined2);
+        if (all.size() >= inl.size()) {
+          *matches = std::move(rematched);
+          inl = std::move(all);
+          T = T2;
+          refined = refined2;
         }
       }
     }
@@ -479,6 +535,7 @@ OdometryResult RgbdOdometry::Process(double t_s, const cv::Mat& image, const cv:
     }
     const Eigen::Isometry3d T_world_cam = s.frame_index == 1 ? s.T_world_last : T_world_pred;
     s.AddPoints(f, T_world_cam, std::vector<bool>(f.keypoints.size(), false));
+    s.keyframe_support = 0.5 * with_depth;
     s.have_map = true;
     s.T_world_last = T_world_cam;
     s.velocity_valid = false;
@@ -516,7 +573,7 @@ OdometryResult RgbdOdometry::Process(double t_s, const cv::Mat& image, const cv:
   Eigen::Isometry3d T_cam_world;
   std::vector<int> inliers;
   std::string message;
-  if (!s.EstimatePose(f, matches, T_cam_world_pred, guided, &T_cam_world, &inliers,
+  if (!s.EstimatePose(f, &matches, T_cam_world_pred, guided, &T_cam_world, &inliers,
                       &result.information, &message)) {
     return lost(message);
   }
@@ -555,10 +612,14 @@ OdometryResult RgbdOdometry::Process(double t_s, const cv::Mat& image, const cv:
     f.descriptors.row(i).copyTo(mp.descriptor);
   }
   const Eigen::Isometry3d from_kf = s.T_world_keyframe.inverse() * T_world_cam;
-  const bool keyframe = from_kf.translation().norm() > o.keyframe_translation_m ||
-                        RotationAngle(from_kf.linear()) > o.keyframe_rotation_deg * kDegToRad ||
-                        (in_view > 0 && double(inliers.size()) / in_view < o.keyframe_inlier_ratio);
-  if (keyframe) s.AddPoints(f, T_world_cam, used);
+  const bool keyframe =
+      from_kf.translation().norm() > o.keyframe_translation_m ||
+      RotationAngle(from_kf.linear()) > o.keyframe_rotation_deg * kDegToRad ||
+      static_cast<double>(inliers.size()) < o.keyframe_inlier_ratio * s.keyframe_support;
+  if (keyframe) {
+    s.AddPoints(f, T_world_cam, used);
+    s.keyframe_support = static_cast<double>(inliers.size());
+  }
   result.keyframe = keyframe;
 
   s.velocity = step;

@@ -34,6 +34,26 @@ TEST(PoseRefinementTest, JacobianMatchesNumericalDerivative) {
   }
 }
 
+TEST(PoseRefinementTest, DepthJacobianMatchesNumericalDerivative) {
+  const Eigen::Isometry3d T = SomePose();
+  const Eigen::Vector3d p_world(0.4, -0.3, 2.5);
+  const double noise = 0.003, depth = 2.7;
+  double r0;
+  Eigen::Matrix<double, 1, 6> J;
+  ASSERT_TRUE(DepthResidual(noise, T, p_world, depth, &r0, &J));
+  EXPECT_NEAR(r0, ((T * p_world).z() - depth) / (noise * depth * depth), 1e-12);
+  const double h = 1e-6;
+  for (int k = 0; k < 6; ++k) {
+    Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
+    d(k) = h;
+    double rp, rm;
+    ASSERT_TRUE(DepthResidual(noise, ExpSe3(d) * T, p_world, depth, &rp, nullptr));
+    ASSERT_TRUE(DepthResidual(noise, ExpSe3(-d) * T, p_world, depth, &rm, nullptr));
+    EXPECT_NEAR((rp - rm) / (2 * h), J(k), 1e-4 * (1.0 + std::fabs(J(k)))) << "column " << k;
+  }
+  EXPECT_FALSE(DepthResidual(noise, T, p_world, 0.0, &r0, nullptr));  // no depth measured
+}
+
 TEST(PoseRefinementTest, ExpOfSmallRotationIsOrthonormal) {
   Eigen::Matrix<double, 6, 1> d;
   d << 0.1, 0.2, -0.1, 0.5, -0.2, 0.1;
@@ -74,6 +94,13 @@ TEST(PoseRefinementTest, RecoversPoseDespiteOutliers) {
   const Eigen::Isometry3d err = r.T_cam_world.inverse() * T_true;
   EXPECT_LT(err.translation().norm(), 0.005);
   EXPECT_LT(Eigen::AngleAxisd(err.linear()).angle(), 0.1 * M_PI / 180);
+  // With measured depths (1 % noise) the translation gets tighter still.
+  std::vector<double> depth;
+  for (const auto& p : pw) depth.push_back((T_true * p).z() * (1.0 + 0.01 * noise(rng) / 0.3));
+  const RefinementResult rd = RefinePose(camera, options, pw, uv, ExpSe3(d) * T_true, depth);
+  const Eigen::Isometry3d err_d = rd.T_cam_world.inverse() * T_true;
+  EXPECT_LT(err_d.translation().norm(), 0.005);
+  EXPECT_LT(Eigen::AngleAxisd(err_d.linear()).angle(), 0.1 * M_PI / 180);
 }
 
 }  // namespace

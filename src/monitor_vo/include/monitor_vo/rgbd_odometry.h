@@ -24,19 +24,21 @@ namespace monitor_vo {
 
 struct RgbdOdometryOptions {
   // Features.
-  int max_features = 800;     // features kept per frame after bucketing, >= 20
-  int grid_cols = 8;          // bucketing grid columns, >= 1
-  int grid_rows = 6;          // bucketing grid rows, >= 1
-  int fast_threshold = 15;    // FAST threshold of the ORB detector [grey levels], 1..255
-  int pyramid_levels = 3;     // ORB pyramid levels, 1..8
-  double scale_factor = 1.2;  // ORB pyramid scale factor, 1.01..2
-  double min_depth_m = 0.2;   // depth below this is invalid [m], >= 0
-  double max_depth_m = 6.0;   // depth above this is invalid [m], > min_depth_m
+  int max_features = 800;              // features kept per frame after bucketing, >= 20
+  int grid_cols = 8;                   // bucketing grid columns, >= 1
+  int grid_rows = 6;                   // bucketing grid rows, >= 1
+  int fast_threshold = 15;             // FAST threshold of the ORB detector [grey levels], 1..255
+  int pyramid_levels = 3;              // ORB pyramid levels, 1..8
+  double scale_factor = 1.2;           // ORB pyramid scale factor, 1.01..2
+  double min_depth_m = 0.2;            // depth below this is invalid [m], >= 0
+  double max_depth_m = 6.0;            // depth above this is invalid [m], > min_depth_m
+  double max_depth_step_ratio = 0.03;  // depth within +-2 px differing by more (x depth): rejected
   // Matching.
   int max_descriptor_distance = 64;  // Hamming distance accepted for a match [bits], 1..256
   double ratio_test = 0.85;          // best / second-best distance must be below this, (0, 1]
   double search_radius_px = 30.0;    // guided search window around the predicted projection [px]
   int min_matches = 25;              // fewer guided matches fall back to brute-force matching
+  double rematch_radius_px = 0.0;    // re-match the map around the estimated pose (0 = off) [px]
   // Pose.
   int ransac_iterations = 100;          // PnP RANSAC iterations, >= 1
   double ransac_reprojection_px = 3.0;  // PnP RANSAC inlier threshold [px], > 0
@@ -44,10 +46,11 @@ struct RgbdOdometryOptions {
   double inlier_px = 2.5;               // inlier threshold after refinement [px], > 0
   PoseRefinementOptions refinement;
   // Local map.
-  int max_map_points = 2500;             // local map cap (oldest-seen points dropped), >= 100
+  int max_map_points = 1000;             // local map cap (oldest-seen points dropped), >= 100
   double keyframe_translation_m = 0.05;  // keyframe when moved this far from the last one [m]
   double keyframe_rotation_deg = 5.0;    // ... or turned this much [deg]
-  double keyframe_inlier_ratio = 0.5;    // ... or inliers / map points in view below this
+  double keyframe_inlier_ratio = 0.5;    // ... or inliers below this times those
+                                         // of the last keyframe
   // Safety.
   double max_speed_m_s = 3.0;              // faster estimated motion is a jump: rejected [m/s]
   double max_angular_speed_deg_s = 720.0;  // faster estimated rotation is rejected [deg/s]
@@ -67,10 +70,12 @@ struct RgbdOdometryOptions {
     v("scale_factor", scale_factor);
     v("min_depth_m", min_depth_m);
     v("max_depth_m", max_depth_m);
+    v("max_depth_step_ratio", max_depth_step_ratio);
     v("max_descriptor_distance", max_descriptor_distance);
     v("ratio_test", ratio_test);
     v("search_radius_px", search_radius_px);
     v("min_matches", min_matches);
+    v("rematch_radius_px", rematch_radius_px);
     v("ransac_iterations", ransac_iterations);
     v("ransac_reprojection_px", ransac_reprojection_px);
     v("min_inliers", min_inliers);
