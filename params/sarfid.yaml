@@ -1,0 +1,42 @@
+# SARFID tag localization (monitor_sarfid::SarfidOptions), used by sarfid_offline (--params) and
+# the sarfid nodelet. Every key with its default; see docs/sarfid.md.
+solver:
+  method:                      sarfid       # sarfid | hologram (the plain per-channel baseline)
+  min_reads:                   12           # fewer reads of a tag: status insufficient
+  min_positions:               6            # fewer distinct antenna positions: insufficient
+  min_aperture_m:              0.15         # largest aperture extent below this: insufficient [m]
+  channel_tolerance_hz:        1000.0       # frequencies closer than this are one channel [Hz]
+  merge_distance_m:            0.005        # repeated reads closer than this are merged [m]
+  outlier_phase_rad:           0.6          # a read this far from its merged group's mean phase is dropped [rad]
+  rssi_weighting:              true         # weight positions by received amplitude (linear)
+  rssi_weight_floor:           0.1          # minimum relative amplitude weight, 0..1
+  max_range_m:                 2.0          # maximum read range [m]
+  beam_half_angle_deg:         52.5         # half of the antenna HPBW (105 deg) [deg]
+  beam_margin_deg:             20.0         # cone widened by this: tags are read outside the HPBW [deg]
+  feasible_fraction:           0.9          # fraction of antenna positions whose widened beam and range hold a feasible cell
+  coarse_step_m:               0.04         # coarse grid step [m] (enlarged to respect max_coarse_cells)
+  max_coarse_cells:            3000         # upper bound on the number of coarse cells
+  coarse_max_samples:          48           # samples used on the coarse grid (evenly subsampled)
+  pso_seeds:                   6            # best separated coarse cells, one sub-swarm each
+  pso_particles:               4            # particles per sub-swarm
+  pso_iterations:              10           # PSO iterations
+  pso_inertia:                 0.6          # velocity inertia
+  pso_cognitive:               1.5          # pull towards the particle's best
+  pso_social:                  1.5          # pull towards the sub-swarm's best
+  seed:                        42           # RNG seed (the result is deterministic for a seed)
+  refine_step_m:               0.01         # initial step of the pattern-search refinement [m]
+  refine_min_step_m:           0.0005       # refinement stops below this step [m]
+  robust_iterations:           2            # IRLS passes re-weighting samples by their phase residual
+  robust_scale_rad:            0.5          # Cauchy scale of the residual weights [rad]
+  combine:                     magnitude    # magnitude | power: how sequence NCCs are summed
+  hessian_step_m:              0.005        # finite-difference step of the peak curvature [m]
+  min_phase_std_rad:           0.05         # floor of the phase noise used for the covariance [rad]
+  ambiguous_sigma_m:           0.15         # any axis sigma above this: status ambiguous [m]
+  ambiguous_peak_ratio:        0.9          # a second peak above this fraction of the best ...
+  ambiguous_peak_distance_m:   0.15         # ... further than this: status ambiguous [m]
+  hologram_step_m:             0.001        # hologram: final grid step (after a 1 cm pass) [m]
+incremental:
+  burst_gap_s: 2.0               # a tag's burst ends after this long without reads [s]
+  resolve_aperture_gain_m: 0.20  # re-solve when a later pass extends the aperture by this [m]
+  max_queue: 64                  # pending solve jobs; more are dropped (counted) and retried
+  max_reads_per_tag: 20000       # oldest reads of a tag are discarded beyond this

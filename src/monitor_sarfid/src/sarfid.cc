@@ -1,0 +1,697 @@
+#include "monitor_sarfid/sarfid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include <Eigen/Eigenvalues>
+
+namespace monitor_sarfid {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// sin and cos to ~1e-9 without a libm call: round to the nearest quadrant, then polynomials on
+// [-pi/4, pi/4]. Branch-free so the compiler keeps the sample loop tight.
+inline void FastSinCos(double x, double* sin_out, double* cos_out) {
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPiOver2Hi = 1.57079632679489655800;
+  constexpr double kPiOver2Lo = 6.12323399573676603587e-17;
+  const double q = std::nearbyint(x * kTwoOverPi);
+  const double y = (x - q * kPiOver2Hi) - q * kPiOver2Lo;
+  const double y2 = y * y;
+  const double sy =
+      y * (1.0 + y2 * (-1.0 / 6 + y2 * (1.0 / 120 + y2 * (-1.0 / 5040 + y2 * (1.0 / 362880)))));
+  const double cy =
+      1.0 + y2 * (-0.5 +
+                  y2 * (1.0 / 24 + y2 * (-1.0 / 720 + y2 * (1.0 / 40320 + y2 * (-1.0 / 3628800)))));
+  const int n = static_cast<int>(static_cast<long long>(q) & 3);
+  const bool swap = n & 1;
+  const double sign_s = (n & 2) ? -1.0 : 1.0;
+  const double sign_c = ((n + 1) & 2) ? -1.0 : 1.0;
+  *sin_out = sign_s * (swap ? cy : sy);
+  *cos_out = sign_c * (swap ? sy : cy);
+}
+
+double WrapPi(double a) { return std::remainder(a, 2.0 * kPi); }
+
+std::vector<int> FreeAxes(const Box& box) {
+  std::vector<int> axes;
+  for (int a = 0; a < 3; ++a) {
+    if (box.max[a] - box.min[a] > 1e-9) axes.push_back(a);
+  }
+  return axes;
+}
+
+Eigen::Vector3d Clamp(const Eigen::Vector3d& p, const Box& box) {
+  return p.cwiseMax(box.min).cwiseMin(box.max);
+}
+
+// Channel ids: frequencies sorted, consecutive ones within the tolerance share an id.
+std::map<double, int> ChannelIds(const std::vector<Observation>& obs, double tolerance_hz) {
+  std::set<double> freqs;
+  for (const auto& o : obs) freqs.insert(o.frequency_hz);
+  std::map<double, int> ids;
+  int id = -1;
+  double last = -1e300;
+  for (double f : freqs) {
+    if (f - last > tolerance_hz) ++id;
+    ids[f] = id;
+    last = f;
+  }
+  return ids;
+}
+
+}  // namespace
+
+std::string SolverOptions::Validate() const {
+  using monitor_common::Check;
+  return Check()
+      .OneOf("method", method, {"sarfid", "hologram"})
+      .That(min_reads >= 2, "min_reads", "must be >= 2")
+      .That(min_positions >= 2, "min_positions", "must be >= 2")
+      .NonNegative("min_aperture_m", min_aperture_m)
+      .NonNegative("channel_tolerance_hz", channel_tolerance_hz)
+      .NonNegative("merge_distance_m", merge_distance_m)
+      .InRange("outlier_phase_rad", outlier_phase_rad, 1e-3, kPi)
+      .InRange("rssi_weight_floor", rssi_weight_floor, 0.0, 1.0)
+      .Positive("max_range_m", max_range_m)
+      .InRange("beam_half_angle_deg", beam_half_angle_deg, 1.0, 180.0)
+      .InRange("beam_margin_deg", beam_margin_deg, 0.0, 180.0)
+      .InRange("feasible_fraction", feasible_fraction, 0.0, 1.0)
+      .Positive("coarse_step_m", coarse_step_m)
+      .That(max_coarse_cells >= 1, "max_coarse_cells", "must be >= 1")
+      .That(coarse_max_samples >= 4, "coarse_max_samples", "must be >= 4")
+      .That(pso_seeds >= 1, "pso_seeds", "must be >= 1")
+      .That(pso_particles >= 1, "pso_particles", "must be >= 1")
+      .That(pso_iterations >= 0, "pso_iterations", "must be >= 0")
+      .InRange("pso_inertia", pso_inertia, 0.0, 1.0)
+      .NonNegative("pso_cognitive", pso_cognitive)
+      .NonNegative("pso_social", pso_social)
+      .Positive("refine_step_m", refine_step_m)
+      .Positive("refine_min_step_m", refine_min_step_m)
+      .That(refine_min_step_m <= refine_step_m, "refine_min_step_m", "must be <= refine_step_m")
+      .That(robust_iterations >= 0, "robust_iterations", "must be >= 0")
+      .Positive("robust_scale_rad", robust_scale_rad)
+      .OneOf("combine", combine, {"magnitude", "power"})
+      .Positive("hessian_step_m", hessian_step_m)
+      .Positive("min_phase_std_rad", min_phase_std_rad)
+      .Positive("ambiguous_sigma_m", ambiguous_sigma_m)
+      .InRange("ambiguous_peak_ratio", ambiguous_peak_ratio, 0.0, 1.0)
+      .NonNegative("ambiguous_peak_distance_m", ambiguous_peak_distance_m)
+      .InRange("hologram_step_m", hologram_step_m, 1e-4, 0.01)
+      .error();
+}
+
+bool Box::Contains(const Eigen::Vector3d& p) const {
+  return (p.array() >= min.array() - 1e-12).all() && (p.array() <= max.array() + 1e-12).all();
+}
+
+const char* StatusName(TagStatus status) {
+  switch (status) {
+    case TagStatus::kOk:
+      return "ok";
+    case TagStatus::kInsufficient:
+      return "insufficient";
+    case TagStatus::kAmbiguous:
+      return "ambiguous";
+  }
+  return "unknown";
+}
+
+Eigen::Vector3d Aperture(const std::vector<Observation>& observations) {
+  if (observations.empty()) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d lo = observations.front().p_world_antenna, hi = lo;
+  for (const auto& o : observations) {
+    lo = lo.cwiseMin(o.p_world_antenna);
+    hi = hi.cwiseMax(o.p_world_antenna);
+  }
+  return hi - lo;
+}
+
+MatchingFunction::MatchingFunction(const std::vector<Observation>& observations,
+                                   const SolverOptions& options, bool raw)
+    : power_(options.combine == "power" && !raw) {
+  const std::map<double, int> channel = ChannelIds(observations, options.channel_tolerance_hz);
+  std::vector<int> order(observations.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const Observation& oa = observations[a];
+    const Observation& ob = observations[b];
+    const int ca = channel.at(oa.frequency_hz), cb = channel.at(ob.frequency_hz);
+    if (oa.antenna != ob.antenna) return oa.antenna < ob.antenna;
+    if (ca != cb) return ca < cb;
+    return oa.t_s < ob.t_s;
+  });
+  double max_rssi = -1e300;
+  for (const auto& o : observations) max_rssi = std::max(max_rssi, o.rssi_dbm);
+  const double merge_m = raw ? 1e-9 : options.merge_distance_m;
+
+  size_t i = 0;
+  while (i < order.size()) {
+    const Observation& first = observations[order[i]];
+    const int ch = channel.at(first.frequency_hz);
+    size_t end = i;
+    double f_sum = 0.0;
+    while (end < order.size() && observations[order[end]].antenna == first.antenna &&
+           channel.at(observations[order[end]].frequency_hz) == ch) {
+      f_sum += observations[order[end]].frequency_hz;
+      ++end;
+    }
+    seq_begin_.push_back(static_cast<int>(x_.size()));
+    seq_k_.push_back(4.0 * kPi * (f_sum / (end - i)) / kSpeedOfLight);
+    // Groups of consecutive reads at (nearly) the same antenna position.
+    size_t g = i;
+    while (g < end) {
+      const Eigen::Vector3d p0 = observations[order[g]].p_world_antenna;
+      size_t ge = g + 1;
+      while (ge < end && (observations[order[ge]].p_world_antenna - p0).norm() <= merge_m) ++ge;
+      std::complex<double> sum(0.0, 0.0);
+      for (size_t k = g; k < ge; ++k) sum += std::polar(1.0, observations[order[k]].phase_rad);
+      std::vector<size_t> kept;
+      if (!raw && ge - g >= 3) {
+        const double mean_arg = std::arg(sum);
+        std::complex<double> kept_sum(0.0, 0.0);
+        for (size_t k = g; k < ge; ++k) {
+          const double ph = observations[order[k]].phase_rad;
+          if (std::abs(WrapPi(ph - mean_arg)) <= options.outlier_phase_rad) {
+            kept.push_back(k);
+            kept_sum += std::polar(1.0, ph);
+          }
+        }
+        dropped_reads_ += static_cast<int>((ge - g) - kept.size());
+        sum = kept_sum;
+      } else {
+        for (size_t k = g; k < ge; ++k) kept.push_back(k);
+      }
+      if (!kept.empty() && std::abs(sum) > 1e-12) {
+        Eigen::Vector3d p = Eigen::Vector3d::Zero();
+        double amp = 0.0;
+        for (size_t k : kept) {
+          p += observations[order[k]].p_world_antenna;
+          amp += std::pow(10.0, (observations[order[k]].rssi_dbm - max_rssi) / 20.0);
+        }
+        p /= static_cast<double>(kept.size());
+        amp /= static_cast<double>(kept.size());
+        double w_num, w_den;
+        const std::complex<double> unit = sum / std::abs(sum);
+        if (raw) {
+          w_num = std::abs(sum);
+          w_den = static_cast<double>(kept.size());
+        } else {
+          const double coherence = std::abs(sum) / static_cast<double>(kept.size());
+          const double a = options.rssi_weighting ? std::max(options.rssi_weight_floor, amp) : 1.0;
+          w_num = a * coherence;
+          w_den = a * coherence;
+        }
+        x_.push_back(p.x());
+        y_.push_back(p.y());
+        z_.push_back(p.z());
+        c0_.push_back(w_num * unit.real());
+        s0_.push_back(w_num * unit.imag());
+        wn0_.push_back(w_den);
+        positions_.push_back(p);
+        boresights_.push_back(observations[order[g]].boresight_world);
+      }
+      g = ge;
+    }
+    i = end;
+  }
+  seq_begin_.push_back(static_cast<int>(x_.size()));
+  c_ = c0_;
+  s_ = s0_;
+  wn_ = wn0_;
+
+  // Coarse subsample: every stride-th sample of each sequence.
+  const int n = static_cast<int>(x_.size());
+  const int stride = std::max(1, (n + options.coarse_max_samples - 1) / options.coarse_max_samples);
+  for (int q = 0; q + 1 < static_cast<int>(seq_begin_.size()); ++q) {
+    cseq_begin_.push_back(static_cast<int>(cx_.size()));
+    for (int k = seq_begin_[q]; k < seq_begin_[q + 1]; k += stride) {
+      cx_.push_back(x_[k]);
+      cy_.push_back(y_[k]);
+      cz_.push_back(z_[k]);
+      cc_.push_back(c0_[k]);
+      cs_.push_back(s0_[k]);
+      cw_.push_back(wn0_[k]);
+    }
+  }
+  cseq_begin_.push_back(static_cast<int>(cx_.size()));
+}
+
+double MatchingFunction::EvaluateImpl(const Eigen::Vector3d& p, const std::vector<int>& begin,
+                                      const double* x, const double* y, const double* z,
+                                      const double* c, const double* s, const double* wn) const {
+  double total = 0.0, weight = 0.0;
+  const double px = p.x(), py = p.y(), pz = p.z();
+  for (size_t q = 0; q + 1 < begin.size(); ++q) {
+    const double k = seq_k_[q];
+    double re = 0.0, im = 0.0, w = 0.0;
+    for (int i = begin[q]; i < begin[q + 1]; ++i) {
+      const double dx = px - x[i], dy = py - y[i], dz = pz - z[i];
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      double sn, cs;
+      FastSinCos(k * d, &sn, &cs);
+      re += c[i] * cs + s[i] * sn;
+      im += s[i] * cs - c[i] * sn;
+      w += wn[i];
+    }
+    if (w <= 0.0) continue;
+    const double mag = std::sqrt(re * re + im * im);
+    total += power_ ? mag * mag / w : mag;
+    weight += w;
+  }
+  return weight > 0.0 ? total / weight : 0.0;
+}
+
+double MatchingFunction::Evaluate(const Eigen::Vector3d& p_world, bool coarse) const {
+  if (coarse) {
+    return EvaluateImpl(p_world, cseq_begin_, cx_.data(), cy_.data(), cz_.data(), cc_.data(),
+                        cs_.data(), cw_.data());
+  }
+  return EvaluateImpl(p_world, seq_begin_, x_.data(), y_.data(), z_.data(), c_.data(), s_.data(),
+                      wn_.data());
+}
+
+double MatchingFunction::EvaluateUnweighted(const Eigen::Vector3d& p_world) const {
+  return EvaluateImpl(p_world, seq_begin_, x_.data(), y_.data(), z_.data(), c0_.data(), s0_.data(),
+                      wn0_.data());
+}
+
+void MatchingFunction::Reweight(const Eigen::Vector3d& p, double scale_rad) {
+  for (size_t q = 0; q + 1 < seq_begin_.size(); ++q) {
+    const double k = seq_k_[q];
+    std::complex<double> sum(0.0, 0.0);
+    std::vector<std::complex<double>> residual_phasors;
+    for (int i = seq_begin_[q]; i < seq_begin_[q + 1]; ++i) {
+      const double d = (p - Eigen::Vector3d(x_[i], y_[i], z_[i])).norm();
+      const std::complex<double> r = std::complex<double>(c0_[i], s0_[i]) * std::polar(1.0, -k * d);
+      residual_phasors.push_back(r);
+      sum += r;
+    }
+    const double offset = std::arg(sum);
+    for (int i = seq_begin_[q]; i < seq_begin_[q + 1]; ++i) {
+      const double res = WrapPi(std::arg(residual_phasors[i - seq_begin_[q]]) - offset);
+      const double u = res / scale_rad;
+      const double w = 1.0 / (1.0 + u * u);
+      c_[i] = w * c0_[i];
+      s_[i] = w * s0_[i];
+      wn_[i] = w * wn0_[i];
+    }
+  }
+}
+
+Box FeasibleBox(const MatchingFunction& f, const SolverOptions& options,
+                const std::optional<Box>& volume) {
+  Box box;
+  const double r = options.max_range_m;
+  if (f.positions().empty()) {
+    box.min = Eigen::Vector3d::Ones();
+    box.max = Eigen::Vector3d::Zero();
+    return box;
+  }
+  if (volume) {
+    box = *volume;
+  } else {
+    box.min = Eigen::Vector3d::Constant(-1e300);
+    box.max = Eigen::Vector3d::Constant(1e300);
+  }
+  for (const auto& p : f.positions()) {
+    box.min = box.min.cwiseMax(p - Eigen::Vector3d::Constant(r));
+    box.max = box.max.cwiseMin(p + Eigen::Vector3d::Constant(r));
+  }
+  return box;
+}
+
+bool IsFeasible(const MatchingFunction& f, const SolverOptions& options, const Eigen::Vector3d& p) {
+  const auto& pos = f.positions();
+  const auto& dir = f.boresights();
+  const int n = static_cast<int>(pos.size());
+  if (n == 0) return false;
+  const int stride = std::max(1, n / 32);
+  const double cos_limit = std::cos(
+      std::min(kPi, (options.beam_half_angle_deg + options.beam_margin_deg) * kPi / 180.0));
+  int inside = 0, total = 0;
+  for (int i = 0; i < n; i += stride) {
+    ++total;
+    const Eigen::Vector3d v = p - pos[i];
+    const double d = v.norm();
+    if (d > options.max_range_m) continue;
+    if (d > 1e-9 && v.dot(dir[i]) < cos_limit * d) continue;
+    ++inside;
+  }
+  return inside >= options.feasible_fraction * total - 1e-9;
+}
+
+namespace {
+
+struct Grid {
+  Eigen::Vector3i n = Eigen::Vector3i::Ones();
+  Eigen::Vector3d cell = Eigen::Vector3d::Zero();
+  Box box;
+  Eigen::Vector3d Center(int i, int j, int k) const {
+    Eigen::Vector3d p;
+    const int idx[3] = {i, j, k};
+    for (int a = 0; a < 3; ++a) {
+      p[a] = n[a] == 1 && box.max[a] - box.min[a] <= 1e-9 ? box.min[a]
+                                                          : box.min[a] + (idx[a] + 0.5) * cell[a];
+    }
+    return p;
+  }
+};
+
+Grid MakeGrid(const Box& box, double step) {
+  Grid g;
+  g.box = box;
+  for (int a = 0; a < 3; ++a) {
+    const double ext = box.max[a] - box.min[a];
+    if (ext <= 1e-9) {
+      g.n[a] = 1;
+      g.cell[a] = 0.0;
+    } else {
+      g.n[a] = std::max(1, static_cast<int>(std::ceil(ext / step - 1e-9)));
+      g.cell[a] = ext / g.n[a];
+    }
+  }
+  return g;
+}
+
+double CellCount(const Box& box, double step) {
+  double count = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    const double ext = box.max[a] - box.min[a];
+    if (ext > 1e-9) count *= std::max(1.0, std::ceil(ext / step - 1e-9));
+  }
+  return count;
+}
+
+// Greedy compass search over the free axes, halving the step until min_step.
+Eigen::Vector3d PatternSearch(const std::function<double(const Eigen::Vector3d&)>& f,
+                              const Box& box, const std::vector<int>& axes, Eigen::Vector3d p,
+                              double* value, double step, double min_step) {
+  double best = f(p);
+  while (step >= min_step) {
+    bool moved = false;
+    for (int a : axes) {
+      for (double sign : {1.0, -1.0}) {
+        Eigen::Vector3d q = p;
+        q[a] += sign * step;
+        q = Clamp(q, box);
+        if (q == p) continue;
+        const double v = f(q);
+        if (v > best) {
+          best = v;
+          p = q;
+          moved = true;
+          break;
+        }
+      }
+    }
+    if (!moved) step *= 0.5;
+  }
+  *value = best;
+  return p;
+}
+
+TagEstimate Insufficient(TagEstimate est, const std::string& reason) {
+  est.status = TagStatus::kInsufficient;
+  est.p_world.setZero();
+  est.covariance.setZero();
+  est.sigma.setZero();
+  est.quality = 0.0;
+  est.reason = reason;
+  return est;
+}
+
+TagEstimate Describe(const std::vector<Observation>& observations) {
+  TagEstimate est;
+  est.n_reads = static_cast<int>(observations.size());
+  std::set<int> antennas;
+  for (const auto& o : observations) antennas.insert(o.antenna);
+  est.n_antennas = static_cast<int>(antennas.size());
+  est.aperture = Aperture(observations);
+  if (!observations.empty()) {
+    est.first_read_s = observations.front().t_s;
+    est.last_read_s = observations.front().t_s;
+    for (const auto& o : observations) {
+      est.first_read_s = std::min(est.first_read_s, o.t_s);
+      est.last_read_s = std::max(est.last_read_s, o.t_s);
+    }
+  }
+  return est;
+}
+
+// Covariance from the curvature of the matching function at its peak (docs/sarfid.md).
+void Uncertainty(const std::function<double(const Eigen::Vector3d&)>& f, const Box& box,
+                 const std::vector<int>& axes, const Eigen::Vector3d& p, double peak, int n_samples,
+                 const SolverOptions& options, TagEstimate* est) {
+  const int m = static_cast<int>(axes.size());
+  const double h = options.hessian_step_m;
+  Eigen::MatrixXd a(m, m);
+  auto at = [&](int i, double si, int j, double sj) {
+    Eigen::Vector3d q = p;
+    q[axes[i]] += si * h;
+    if (j >= 0) q[axes[j]] += sj * h;
+    return f(q);
+  };
+  for (int i = 0; i < m; ++i) {
+    a(i, i) = -(at(i, 1, -1, 0) - 2.0 * peak + at(i, -1, -1, 0)) / (h * h);
+    for (int j = 0; j < i; ++j) {
+      a(i, j) =
+          -(at(i, 1, j, 1) - at(i, 1, j, -1) - at(i, -1, j, 1) + at(i, -1, j, -1)) / (4.0 * h * h);
+      a(j, i) = a(i, j);
+    }
+  }
+  const double phase_var = std::max(2.0 * (1.0 - std::min(1.0, peak)),
+                                    options.min_phase_std_rad * options.min_phase_std_rad);
+  const double extent = std::max(1e-3, (box.max - box.min).maxCoeff());
+  const double max_var = extent * extent;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  if (m > 0) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
+    Eigen::VectorXd var(m);
+    for (int i = 0; i < m; ++i) {
+      const double lambda = eig.eigenvalues()[i];
+      var[i] = lambda > 0.0 ? std::min(max_var, phase_var / (n_samples * lambda)) : max_var;
+    }
+    const Eigen::MatrixXd c =
+        eig.eigenvectors() * var.asDiagonal() * eig.eigenvectors().transpose();
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < m; ++j) cov(axes[i], axes[j]) = c(i, j);
+    }
+  }
+  est->covariance = cov;
+  est->sigma = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
+}
+
+}  // namespace
+
+Eigen::Vector3d ExhaustiveGridSearch(const MatchingFunction& f, const SolverOptions& options,
+                                     const Box& box, double step_m, double* best_value,
+                                     bool check_feasible) {
+  const Grid g = MakeGrid(box, step_m);
+  Eigen::Vector3d best_p = box.min;
+  double best = -1.0;
+  for (int i = 0; i < g.n[0]; ++i) {
+    for (int j = 0; j < g.n[1]; ++j) {
+      for (int k = 0; k < g.n[2]; ++k) {
+        const Eigen::Vector3d p = g.Center(i, j, k);
+        if (check_feasible && !IsFeasible(f, options, p)) continue;
+        const double v = f.Evaluate(p);
+        if (v > best) {
+          best = v;
+          best_p = p;
+        }
+      }
+    }
+  }
+  *best_value = best;
+  return best_p;
+}
+
+TagEstimate SolveTag(const std::vector<Observation>& observations, const SolverOptions& options,
+                     const std::optional<Box>& volume) {
+  TagEstimate est = Describe(observations);
+  if (options.method == "hologram") {
+    if (!volume) return Insufficient(est, "hologram needs a volume box");
+    return SolveTagHologram(observations, options, *volume);
+  }
+  if (est.n_reads < options.min_reads) {
+    return Insufficient(est, "too few reads (" + std::to_string(est.n_reads) + ")");
+  }
+  if (est.aperture.maxCoeff() < options.min_aperture_m)
+    return Insufficient(est, "aperture too small");
+  MatchingFunction f(observations, options);
+  if (f.num_samples() < options.min_positions) {
+    return Insufficient(est,
+                        "too few distinct positions (" + std::to_string(f.num_samples()) + ")");
+  }
+  const Box box = FeasibleBox(f, options, volume);
+  est.search_box = box;
+  if (((box.max - box.min).array() < -1e-12).any()) return Insufficient(est, "no feasible volume");
+  const std::vector<int> axes = FreeAxes(box);
+
+  int evaluations = 0;
+  auto full = [&](const Eigen::Vector3d& p) {
+    ++evaluations;
+    return f.Evaluate(p);
+  };
+
+  // Coarse grid over the feasible cells.
+  double step = options.coarse_step_m;
+  while (CellCount(box, step) > options.max_coarse_cells) step *= 1.1;
+  const Grid grid = MakeGrid(box, step);
+  struct Cell {
+    double value;
+    Eigen::Vector3d p;
+  };
+  std::vector<Cell> cells;
+  for (int i = 0; i < grid.n[0]; ++i) {
+    for (int j = 0; j < grid.n[1]; ++j) {
+      for (int k = 0; k < grid.n[2]; ++k) {
+        const Eigen::Vector3d p = grid.Center(i, j, k);
+        if (!IsFeasible(f, options, p)) continue;
+        ++evaluations;
+        cells.push_back({f.Evaluate(p, true), p});
+      }
+    }
+  }
+  if (cells.empty()) return Insufficient(est, "no feasible cell");
+  std::sort(cells.begin(), cells.end(),
+            [](const Cell& a, const Cell& b) { return a.value > b.value; });
+  std::vector<Eigen::Vector3d> seeds;
+  const double separation = 2.0 * grid.cell.maxCoeff() + 1e-9;
+  for (const Cell& c : cells) {
+    if (static_cast<int>(seeds.size()) >= options.pso_seeds) break;
+    bool far = true;
+    for (const auto& s : seeds) far = far && (c.p - s).norm() >= separation;
+    if (far) seeds.push_back(c.p);
+  }
+
+  // One PSO sub-swarm per seed; each converges to its own peak.
+  std::mt19937 rng(static_cast<unsigned>(options.seed));
+  std::uniform_real_distribution<double> uni(-1.0, 1.0), unit(0.0, 1.0);
+  struct Peak {
+    double value;
+    Eigen::Vector3d p;
+  };
+  std::vector<Peak> peaks;
+  const Eigen::Vector3d half_cell = 0.5 * grid.cell;
+  for (const auto& seed : seeds) {
+    const int np = options.pso_particles;
+    std::vector<Eigen::Vector3d> x(np), v(np), pbest(np);
+    std::vector<double> pval(np);
+    Eigen::Vector3d gbest = seed;
+    double gval = -1.0;
+    for (int i = 0; i < np; ++i) {
+      Eigen::Vector3d offset(uni(rng), uni(rng), uni(rng));
+      x[i] = i == 0 ? seed : Clamp(seed + offset.cwiseProduct(half_cell), box);
+      v[i] = Eigen::Vector3d(uni(rng), uni(rng), uni(rng)).cwiseProduct(0.5 * half_cell);
+      pbest[i] = x[i];
+      pval[i] = full(x[i]);
+      if (pval[i] > gval) {
+        gval = pval[i];
+        gbest = x[i];
+      }
+    }
+    for (int it = 0; it < options.pso_iterations; ++it) {
+      for (int i = 0; i < np; ++i) {
+        for (int a = 0; a < 3; ++a) {
+          v[i][a] = options.pso_inertia * v[i][a] +
+                    options.pso_cognitive * unit(rng) * (pbest[i][a] - x[i][a]) +
+                    options.pso_social * unit(rng) * (gbest[a] - x[i][a]);
+          v[i][a] = std::clamp(v[i][a], -grid.cell[a], grid.cell[a]);
+        }
+        x[i] = Clamp(x[i] + v[i], box);
+        const double val = full(x[i]);
+        if (val > pval[i]) {
+          pval[i] = val;
+          pbest[i] = x[i];
+          if (val > gval) {
+            gval = val;
+            gbest = x[i];
+          }
+        }
+      }
+    }
+    peaks.push_back({gval, gbest});
+  }
+  std::sort(peaks.begin(), peaks.end(),
+            [](const Peak& a, const Peak& b) { return a.value > b.value; });
+
+  // Local refinement of the best two peaks (PSO may stop on the flank of the true one).
+  double best_value = -1.0;
+  Eigen::Vector3d best = peaks.front().p;
+  for (size_t i = 0; i < std::min<size_t>(2, peaks.size()); ++i) {
+    double v;
+    const Eigen::Vector3d p = PatternSearch(full, box, axes, peaks[i].p, &v, options.refine_step_m,
+                                            options.refine_min_step_m);
+    peaks[i] = {v, p};
+    if (v > best_value) {
+      best_value = v;
+      best = p;
+    }
+  }
+  // Robust re-weighting of the samples by their residual at the current peak (IRLS).
+  for (int it = 0; it < options.robust_iterations; ++it) {
+    f.Reweight(best, options.robust_scale_rad);
+    best = PatternSearch(full, box, axes, best, &best_value, 0.5 * options.refine_step_m,
+                         options.refine_min_step_m);
+  }
+
+  est.p_world = best;
+  est.quality = f.EvaluateUnweighted(best);
+  Uncertainty(full, box, axes, best, best_value, f.num_samples(), options, &est);
+  est.status = TagStatus::kOk;
+  if (est.sigma.maxCoeff() > options.ambiguous_sigma_m) {
+    est.status = TagStatus::kAmbiguous;
+    est.reason = "flat matching function (sigma " + std::to_string(est.sigma.maxCoeff()) + " m)";
+  }
+  // A second peak: scores close to the best, lies far from it, and is separated from it by a
+  // dip (a point of the segment between them scoring below the ratio); a ridge joining the two
+  // is one elongated peak, which the covariance describes.
+  auto separated = [&](const Eigen::Vector3d& q, double q_value) {
+    for (int i = 1; i < 10; ++i) {
+      const Eigen::Vector3d m = best + (q - best) * (i / 10.0);
+      if (f.EvaluateUnweighted(m) < options.ambiguous_peak_ratio * q_value) return true;
+    }
+    return false;
+  };
+  for (const Peak& peak : peaks) {
+    const double value = f.EvaluateUnweighted(peak.p);
+    if ((peak.p - best).norm() > options.ambiguous_peak_distance_m &&
+        value >= options.ambiguous_peak_ratio * est.quality && separated(peak.p, value)) {
+      est.status = TagStatus::kAmbiguous;
+      est.reason = "second peak";
+      break;
+    }
+  }
+  est.evaluations = evaluations;
+  return est;
+}
+
+TagEstimate SolveTagHologram(const std::vector<Observation>& observations,
+                             const SolverOptions& options, const Box& volume) {
+  TagEstimate est = Describe(observations);
+  if (est.n_reads < options.min_reads) {
+    return Insufficient(est, "too few reads (" + std::to_string(est.n_reads) + ")");
+  }
+  const MatchingFunction f(observations, options, /*raw=*/true);
+  est.search_box = volume;
+  double value;
+  const Eigen::Vector3d coarse = ExhaustiveGridSearch(f, options, volume, 0.01, &value, false);
+  Box fine;
+  fine.min = Clamp(coarse - Eigen::Vector3d::Constant(0.01), volume);
+  fine.max = Clamp(coarse + Eigen::Vector3d::Constant(0.01), volume);
+  est.p_world = ExhaustiveGridSearch(f, options, fine, options.hologram_step_m, &value, false);
+  est.quality = value;
+  est.status = TagStatus::kOk;
+  return est;
+}
+
+}  // namespace monitor_sarfid

@@ -1,0 +1,75 @@
+// sarfid_offline --reads R.csv --poses P.csv --out T.csv [--params F.yaml] [--volume box]
+// (DESIGN.md item 1).
+#include <chrono>
+#include <cstring>
+#include <iostream>
+
+#include "monitor_common/csv.h"
+#include "monitor_common/options.h"
+#include "monitor_sarfid/offline.h"
+
+namespace {
+
+int Usage(const std::string& message) {
+  std::cerr << "sarfid_offline: " << message
+            << "\nusage: sarfid_offline --reads R.csv --poses P.csv --out T.csv [--params F.yaml] "
+               "[--volume xmin,xmax,ymin,ymax,zmin,zmax]\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace monitor_sarfid;
+  std::string reads_path, poses_path, out_path, params_path, volume_text;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    std::string* target = arg == "--reads"    ? &reads_path
+                          : arg == "--poses"  ? &poses_path
+                          : arg == "--out"    ? &out_path
+                          : arg == "--params" ? &params_path
+                          : arg == "--volume" ? &volume_text
+                                              : nullptr;
+    if (target == nullptr) return Usage("unknown argument '" + arg + "'");
+    if (i + 1 >= argc) return Usage(arg + " needs a value");
+    *target = argv[++i];
+  }
+  if (reads_path.empty() || poses_path.empty() || out_path.empty())
+    return Usage("--reads, --poses and --out are required");
+  Volume volume;
+  if (!volume_text.empty() && !ParseVolume(volume_text, &volume))
+    return Usage("--volume: expected xmin,xmax,ymin,ymax,zmin,zmax with min <= max, got '" +
+                 volume_text + "'");
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    const SarfidOptions options =
+        params_path.empty() ? SarfidOptions()
+                            : monitor_common::OptionsFromYamlFile<SarfidOptions>(params_path);
+    {
+      const std::string error = options.Validate();
+      if (!error.empty()) throw monitor_common::OptionsError(error);
+    }
+    const auto poses = LoadAntennaPoses(poses_path);
+    ReadCounts counts;
+    const auto reads = LoadReads(reads_path, poses, &counts);
+    std::vector<TagEstimate> tags;
+    int n_ok = 0, n_ambiguous = 0, n_insufficient = 0;
+    for (const auto& [epc, tag_reads] : reads) {
+      tags.push_back(SolveTag(tag_reads, options.solver,
+                              volume_text.empty() ? std::nullopt : std::optional<Volume>(volume)));
+      tags.back().epc = epc;
+      const TagStatus s = tags.back().status;
+      (s == TagStatus::kOk ? n_ok : s == TagStatus::kAmbiguous ? n_ambiguous : n_insufficient)++;
+    }
+    WriteTagsCsv(out_path, tags);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "sarfid_offline: " << tags.size() << " tags (" << n_ok << " ok, " << n_ambiguous
+              << " ambiguous, " << n_insufficient << " insufficient) from " << counts.Summary()
+              << " -> " << out_path << " in " << seconds << " s" << std::endl;
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "sarfid_offline: " << e.what() << std::endl;
+    return 1;
+  }
+}

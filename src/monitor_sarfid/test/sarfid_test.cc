@@ -1,0 +1,191 @@
+// Core SARFID tests on generated reads (robot geometry, fixed seeds).
+#include "monitor_sarfid/sarfid.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "monitor_sarfid/synthetic.h"
+
+namespace monitor_sarfid {
+namespace {
+
+SyntheticPass RotatingPass() {
+  SyntheticPass pass;
+  pass.x_start_m = -1.5;
+  pass.duration_s = 30.0;
+  return pass;
+}
+
+SyntheticPass FixedPass() {
+  SyntheticPass pass = RotatingPass();
+  pass.motion.mode = "fixed";
+  return pass;
+}
+
+TEST(MatchingFunctionTest, NoiselessReadsGiveNccOneAtTheTagWhateverTheOffsets) {
+  SyntheticPass pass = RotatingPass();
+  pass.phase_noise_rad = 0.0;
+  const Eigen::Vector3d tag(0.1, 0.6, 1.2);
+  SolverOptions options;
+  for (unsigned seed : {1u, 2u, 3u}) {  // each seed draws other per-(antenna, channel) offsets
+    std::mt19937 rng(seed);
+    const auto reads = SimulateTagReads(tag, pass, &rng);
+    ASSERT_GT(reads.size(), 100u);
+    const MatchingFunction f(reads, options);
+    EXPECT_GT(f.num_sequences(), 4);
+    EXPECT_NEAR(f.Evaluate(tag), 1.0, 1e-6);
+    EXPECT_NEAR(f.EvaluateUnweighted(tag), 1.0, 1e-6);
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double step : {-0.02, 0.02}) {
+        Eigen::Vector3d q = tag;
+        q[axis] += step;
+        EXPECT_LT(f.Evaluate(q), f.Evaluate(tag) - 1e-3) << axis << " " << step;
+      }
+    }
+  }
+}
+
+TEST(SolveTagTest, RotatingAntennasLocalizeInThreeDimensions) {
+  const SyntheticPass pass = RotatingPass();
+  SolverOptions options;
+  std::mt19937 rng(7);
+  for (const Eigen::Vector3d& tag : {Eigen::Vector3d(0.0, 0.5, 1.0), Eigen::Vector3d(0.2, 0.7, 1.5),
+                                     Eigen::Vector3d(-0.1, -0.4, 1.3)}) {
+    const auto reads = SimulateTagReads(tag, pass, &rng);
+    const TagEstimate est = SolveTag(reads, options);
+    EXPECT_NE(est.status, TagStatus::kInsufficient) << est.reason;
+    EXPECT_LT((est.p_world - tag).norm(), 0.05) << est.p_world.transpose();
+    EXPECT_GT(est.quality, 0.8);
+    EXPECT_EQ(est.n_reads, static_cast<int>(reads.size()));
+    EXPECT_GT(est.aperture.x(), 0.5);
+    EXPECT_GT(est.aperture.z(), 0.3);  // the arms sweep z
+    EXPECT_LT(est.sigma.maxCoeff(), 0.05);
+    EXPECT_GT(est.sigma.minCoeff(), 0.0);
+  }
+}
+
+TEST(SolveTagTest, SameSeedSameResultAndOffsetsDoNotMatter) {
+  const SyntheticPass pass = RotatingPass();
+  const Eigen::Vector3d tag(0.05, 0.55, 1.1);
+  std::mt19937 rng(3);
+  auto reads = SimulateTagReads(tag, pass, &rng);
+  SolverOptions options;
+  const TagEstimate a = SolveTag(reads, options);
+  const TagEstimate b = SolveTag(reads, options);
+  EXPECT_EQ(a.p_world, b.p_world);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  // Shifting every phase of one (antenna, channel) sequence changes nothing.
+  for (auto& o : reads) {
+    if (o.antenna == 1 && o.frequency_hz == pass.channels_hz[0]) {
+      o.phase_rad = std::fmod(o.phase_rad + 2.0, 2.0 * M_PI);
+    }
+  }
+  const TagEstimate c = SolveTag(reads, options);
+  EXPECT_LT((c.p_world - a.p_world).norm(), 1e-3);
+  EXPECT_LT((c.p_world - tag).norm(), 0.05);
+}
+
+TEST(SolveTagTest, OutlierReadsAreTolerated) {
+  const SyntheticPass pass = RotatingPass();
+  const Eigen::Vector3d tag(0.0, 0.6, 1.25);
+  std::mt19937 rng(11);
+  auto reads = SimulateTagReads(tag, pass, &rng);
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * M_PI);
+  for (size_t i = 0; i < reads.size(); i += 8) reads[i].phase_rad = phase(rng);  // 12.5 % garbage
+  const TagEstimate est = SolveTag(reads, SolverOptions());
+  EXPECT_LT((est.p_world - tag).norm(), 0.05) << est.p_world.transpose();
+}
+
+TEST(SolveTagTest, FixedSingleAntennaLeavesHeightAmbiguous) {
+  SyntheticPass pass = FixedPass();
+  pass.ports = {2};  // lower left antenna only, at 0.94 m: a straight line aperture
+  const Eigen::Isometry3d T = SyntheticAntennaPose(pass, 2, 0.0);
+  const Eigen::Vector3d tag(0.0, T.translation().y() + 0.6, T.translation().z());
+  std::mt19937 rng(5);
+  const auto reads = SimulateTagReads(tag, pass, &rng);
+  const TagEstimate est = SolveTag(reads, SolverOptions());
+  ASSERT_NE(est.status, TagStatus::kInsufficient) << est.reason;
+  EXPECT_EQ(est.status, TagStatus::kAmbiguous);
+  EXPECT_GT(est.sigma.z(), 0.15);
+  EXPECT_LT(est.sigma.x(), 0.05);
+  // Range from the aperture line is still right.
+  const Eigen::Vector3d rel = est.p_world - T.translation();
+  EXPECT_NEAR(std::hypot(rel.y(), rel.z()), 0.6, 0.05);
+  EXPECT_NEAR(est.p_world.x(), tag.x(), 0.05);
+}
+
+TEST(SolveTagTest, VolumeWithEqualBoundsFixesTheCoordinate) {
+  const SyntheticPass pass = RotatingPass();
+  const Eigen::Vector3d tag(0.0, 0.6, 1.2);
+  std::mt19937 rng(9);
+  const auto reads = SimulateTagReads(tag, pass, &rng);
+  Box volume;
+  volume.min = Eigen::Vector3d(-2.0, 0.0, 1.2);
+  volume.max = Eigen::Vector3d(2.0, 2.0, 1.2);
+  const TagEstimate est = SolveTag(reads, SolverOptions(), volume);
+  EXPECT_EQ(est.p_world.z(), 1.2);
+  EXPECT_EQ(est.sigma.z(), 0.0);
+  EXPECT_LT((est.p_world - tag).norm(), 0.05);
+}
+
+TEST(SolveTagTest, TooFewReadsOrTooSmallApertureIsInsufficient) {
+  const SyntheticPass pass = RotatingPass();
+  std::mt19937 rng(2);
+  auto reads = SimulateTagReads(Eigen::Vector3d(0.0, 0.6, 1.2), pass, &rng);
+  const std::vector<Observation> few(reads.begin(), reads.begin() + 5);
+  TagEstimate est = SolveTag(few, SolverOptions());
+  EXPECT_EQ(est.status, TagStatus::kInsufficient);
+  EXPECT_EQ(est.p_world, Eigen::Vector3d::Zero());
+  EXPECT_EQ(est.n_reads, 5);
+  for (auto& o : reads) o.p_world_antenna = reads.front().p_world_antenna;  // robot standing still
+  est = SolveTag(reads, SolverOptions());
+  EXPECT_EQ(est.status, TagStatus::kInsufficient);
+  EXPECT_EQ(est.reason, "aperture too small");
+  EXPECT_EQ(SolveTag({}, SolverOptions()).status, TagStatus::kInsufficient);
+}
+
+TEST(SolveTagTest, HologramBaselineFindsATagInAPlane) {
+  // A straight 1 m aperture along x at y = z = 0, tag in the plane z = 0 (the AdaRF layout).
+  std::mt19937 rng(4);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  const Eigen::Vector3d tag(0.5, 0.7, 0.0);
+  std::vector<Observation> reads;
+  for (int stop = 0; stop < 50; ++stop) {
+    for (int ch = 0; ch < 4; ++ch) {
+      Observation o;
+      o.t_s = stop + 0.1 * ch;
+      o.antenna = 1;
+      o.frequency_hz = 920.625e6 + 0.5e6 * ch;
+      o.p_world_antenna = Eigen::Vector3d(0.02 * (stop + 1), 0.0, 0.0);
+      o.boresight_world = Eigen::Vector3d::UnitY();
+      const double d = (tag - o.p_world_antenna).norm();
+      o.phase_rad = std::fmod(
+          4 * M_PI * o.frequency_hz * d / kSpeedOfLight + ch + noise(rng) + 8 * M_PI, 2 * M_PI);
+      reads.push_back(o);
+    }
+  }
+  Box volume;
+  volume.min = Eigen::Vector3d(-0.2, 0.05, 0.0);
+  volume.max = Eigen::Vector3d(1.2, 1.3, 0.0);
+  SolverOptions options;
+  options.hologram_step_m = 0.002;
+  const TagEstimate holo = SolveTagHologram(reads, options, volume);
+  EXPECT_LT((holo.p_world - tag).norm(), 0.03) << holo.p_world.transpose();
+  const TagEstimate est = SolveTag(reads, options, volume);
+  EXPECT_LT((est.p_world - tag).norm(), 0.03) << est.p_world.transpose();
+  EXPECT_EQ(est.p_world.z(), 0.0);
+}
+
+TEST(OptionsTest, ValidateRejectsBadValues) {
+  SolverOptions options;
+  EXPECT_EQ(options.Validate(), "");
+  options.combine = "sum";
+  EXPECT_NE(options.Validate().find("combine"), std::string::npos);
+  options = SolverOptions();
+  options.max_range_m = 0.0;
+  EXPECT_NE(options.Validate().find("max_range_m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace monitor_sarfid
