@@ -2,7 +2,7 @@
 # Graph SLAM back-end and loop-closure figures (issue 8); recorded in docs/BENCHMARKS_slam.md.
 #  1. Pose graphs of shared/data (Intel, g2o and TORO): this package's Ceres optimizer against
 #     MRPT's sparse Levenberg-Marquardt in the same process (same chi2 definition, same start),
-#     clean and with 50 injected false loop closures.
+#     clean and with 50 (two seeds) and 150 injected false loop closures.
 #  2. Loop closure on a synthetic corridor of 2,000 keyframes (accuracy and time per keyframe).
 #  3. loop_closure_offline on the real TUM fr1/rpy frames, scored against the motion capture.
 # MONITOR_SLAM_BIN overrides the binaries' folder (e.g. /tmp/monitor_ws_NAME/devel/lib/monitor_slam).
@@ -24,7 +24,10 @@ if [ -d "$graphs" ]; then
   for g in input_INTEL_g2o.graph INTEL_P_toro.graph; do
     echo "### pose graph $g"
     "$bin/bench_pose_graph" "$graphs/$g" 2>&1 | filter
-    "$bin/bench_pose_graph" "$graphs/$g" --false-links 50 --seed 1 2>&1 | filter
+    for seed in 1 2; do
+      "$bin/bench_pose_graph" "$graphs/$g" --false-links 50 --seed "$seed" 2>&1 | filter
+    done
+    "$bin/bench_pose_graph" "$graphs/$g" --false-links 150 --seed 3 2>&1 | filter
   done
 else
   echo "bench_slam: no $graphs (set MONITOR_DATA): pose-graph comparison skipped"

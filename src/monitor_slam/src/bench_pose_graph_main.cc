@@ -145,8 +145,11 @@ int main(int argc, char** argv) {
       const auto result = monitor_slam::Optimize(o, &g);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (robust == "switchable") ours_s = s;
-      const std::string name =
-          "ceres " + robust + " (" + std::to_string(result.rejected_edges.size()) + " rej)";
+      size_t rejected_false = 0;
+      for (size_t k : result.rejected_edges) rejected_false += k >= n_true;
+      const std::string name = "ceres " + robust + " (rej " +
+                               std::to_string(result.rejected_edges.size() - rejected_false) +
+                               " true/" + std::to_string(rejected_false) + " false)";
       report(name.c_str(), g, s);
     }
 

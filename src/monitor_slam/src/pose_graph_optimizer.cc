@@ -394,6 +394,28 @@ OptimizationResult Optimize(const PoseGraphOptions& options, PoseGraph2* graph) 
   for (auto& [id, p] : graph->nodes) {
     p = Pose2{x[id][0], x[id][1], WrapAngle(x[id][2])};
   }
+  // Once the outliers are known, a fresh linear start on the accepted links can reach a better
+  // optimum than the robust solution (slow, ill-conditioned graphs): keep the better of the two.
+  if (options.robust != "none" && options.reoptimize_inliers && options.initial_guess == "linear" &&
+      !result.rejected_edges.empty()) {
+    PoseGraph2 inliers = *graph;
+    inliers.edges.clear();
+    std::set<size_t> rejected(result.rejected_edges.begin(), result.rejected_edges.end());
+    for (size_t k = 0; k < graph->edges.size(); ++k) {
+      if (!rejected.count(k)) inliers.edges.push_back(graph->edges[k]);
+    }
+    PoseGraphOptions plain = options;
+    plain.robust = "none";
+    const OptimizationResult again = Optimize(plain, &inliers);
+    result.iterations += again.iterations;
+    if (again.final_chi2 < result.final_chi2_inliers) {
+      graph->nodes = inliers.nodes;
+      result.final_chi2_inliers = again.final_chi2;
+      result.final_chi2 = Chi2(*graph);
+      result.converged = again.converged;
+      result.message = again.message;
+    }
+  }
   result.solve_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
