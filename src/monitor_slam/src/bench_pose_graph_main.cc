@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
       report(name.c_str(), g, s);
     }
 
-    double mrpt_s = 0.0;
+    double mrpt_s = 0.0, mrpt_dijkstra_s = 0.0;
     for (const bool dijkstra : {false, true}) {
       mrpt::graphs::CNetworkOfPoses2DInf m = ToMrpt(input);
       mrpt::graphslam::TResultInfoSpaLevMarq info;
@@ -163,13 +163,16 @@ int main(int argc, char** argv) {
       if (dijkstra) m.dijkstra_nodes_estimate();
       mrpt::graphslam::optimize_graph_spa_levmarq(m, info, nullptr, params);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (!dijkstra) mrpt_s = s;
+      (dijkstra ? mrpt_dijkstra_s : mrpt_s) = s;
       report(dijkstra ? "mrpt levmarq (dijkstra init)" : "mrpt levmarq", FromMrptNodes(m, input),
              s);
       std::printf("%-34s MRPT's own final_total_sq_error %.6f after %zu iterations\n", "",
                   info.final_total_sq_error, info.num_iters);
     }
-    std::printf("time ratio ceres(switchable, default) / mrpt levmarq: %.2f\n", ours_s / mrpt_s);
+    std::printf(
+        "time ratio ceres (switchable, the default) / mrpt levmarq: %.2f (file start), %.2f "
+        "(dijkstra start)\n",
+        ours_s / mrpt_s, ours_s / mrpt_dijkstra_s);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_pose_graph: " << e.what() << "\n";

@@ -1,9 +1,13 @@
 #include "monitor_slam/pose_graph_optimizer.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <random>
 
 #include <gtest/gtest.h>
+
+#include "monitor_slam/graph_io.h"
 
 namespace monitor_slam {
 namespace {
@@ -289,6 +293,26 @@ TEST(PoseGraphOptimizerTest, RejectsBadGraphsAndOptions) {
   EXPECT_THROW(Optimize(PoseGraphOptions(), &missing), std::invalid_argument);
   PoseGraph2 empty;
   EXPECT_THROW(Optimize(PoseGraphOptions(), &empty), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace monitor_slam
+
+namespace monitor_slam {
+namespace {
+
+TEST(PoseGraphOptimizerTest, IntelToroNoWorseThanMrptLevmarq) {
+  const char* env = std::getenv("MONITOR_DATA");
+  const std::string data = env ? env : std::string(MONITOR_PARAMS_DIR) + "/../../shared/data";
+  const std::string path = data + "/pose_graphs/INTEL_P_toro.graph";
+  if (!std::ifstream(path)) GTEST_SKIP() << "no " << path << " (set MONITOR_DATA)";
+  PoseGraph graph = ReadPoseGraph(path);
+  const OptimizationResult r = Optimize(PoseGraphOptions(), &graph);
+  // mrpt::graphslam::optimize_graph_spa_levmarq on the same file and start reaches chi2 214.490
+  // (e^T Omega e over all links, docs/BENCHMARKS_slam.md).
+  EXPECT_LT(r.final_chi2, 214.49);
+  EXPECT_TRUE(r.rejected_edges.empty());
+  EXPECT_NEAR(r.final_chi2, Chi2(graph), 1e-6 * r.final_chi2);
 }
 
 }  // namespace
