@@ -1,8 +1,8 @@
 # amcl_offline: every key of the AMCL core options (monitor_amcl/amcl_options.h) with the tool's
 # default; the tool differs from the core only in update_min_d / update_min_a = 0 (one update
-# per laser line). Units and meaning: docs/amcl.md.
-min_particles: 500
-max_particles: 5000
+# per laser line) and max_particles = 20000 (global initialization). Units: docs/amcl.md.
+min_particles: 1000
+max_particles: 20000
 kld_err: 0.01
 kld_z: 0.99
 kld_bin_xy_m: 0.5
@@ -27,7 +27,7 @@ laser_z_hit: 0.95
 laser_z_short: 0.1
 laser_z_max: 0.05
 laser_z_rand: 0.05
-laser_sigma_hit: 0.1
+laser_sigma_hit: 0.07
 laser_lambda_short: 0.1
 laser_likelihood_max_dist: 2
 laser_beam_correlation: 1

@@ -80,10 +80,12 @@ int main(int argc, char** argv) {
   if (!initial.empty()) initial_pose = Triplet("--initial", initial);
   if (!offset.empty()) laser_offset = Triplet("--laser-offset", offset);
   try {
-    // The tool's defaults: the core's, with one filter update per laser line (DESIGN.md item 3).
+    // The tool's defaults: the core's, with one filter update per laser line (DESIGN.md item 3)
+    // and room for a global initialization (KLD shrinks the set once converged).
     monitor_amcl::AmclOptions options;
     options.update_min_d = 0.0;
     options.update_min_a = 0.0;
+    options.max_particles = 20000;
     if (!params.empty()) {
       options = monitor_common::OptionsFromYamlFile<monitor_amcl::AmclOptions>(params);
     }

@@ -11,7 +11,7 @@ namespace monitor_amcl {
 
 struct AmclOptions {
   // Filter.
-  int min_particles = 500;    // KLD lower bound on the particle count
+  int min_particles = 1000;    // KLD lower bound on the particle count
   int max_particles = 5000;   // KLD upper bound (and the count of a global initialization)
   double kld_err = 0.01;      // KLD: maximum error between true and estimated distribution
   double kld_z = 0.99;        // KLD: upper standard normal quantile (used as z, as in ROS)
@@ -40,7 +40,7 @@ struct AmclOptions {
   double laser_z_short = 0.1;              // beam model: weight of unexpected short readings
   double laser_z_max = 0.05;               // beam model: weight of max-range readings
   double laser_z_rand = 0.05;              // mixture weight of random readings
-  double laser_sigma_hit = 0.1;            // std of the hit part [m]
+  double laser_sigma_hit = 0.07;           // std of the hit part [m]
   double laser_lambda_short = 0.1;         // beam model: short-reading exponential rate [1/m]
   double laser_likelihood_max_dist = 2.0;  // distance-map cut-off [m]
   // Likelihood of a scan = (product over beams)^(1 / laser_beam_correlation): > 1 tempers the
