@@ -5,8 +5,8 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES monitor_nav
-  CATKIN_DEPENDS monitor_common monitor_map
+  LIBRARIES monitor_nav monitor_nav_sim
+  CATKIN_DEPENDS monitor_common monitor_map monitor_sim
 )
 add_library(monitor_nav
   src/footprint.cc
@@ -16,12 +16,37 @@ add_library(monitor_nav
   src/path_follower.cc
   src/route.cc
   src/shelf_distance.cc
+  src/route_follower.cc
+  src/navigator.cc
 )
 target_include_directories(monitor_nav PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(monitor_nav PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen yaml-cpp)
 
-install(TARGETS monitor_nav
+# Closed-loop rounds in the simulator (test and benchmark only; the core stays simulator-free).
+add_library(monitor_nav_sim src/sim_round.cc)
+target_link_libraries(monitor_nav_sim PUBLIC monitor_nav)
+
+add_executable(bench_planner src/bench_planner_main.cc)
+target_link_libraries(bench_planner monitor_nav)
+add_executable(nav_sim_round src/nav_sim_round_main.cc)
+target_link_libraries(nav_sim_round monitor_nav_sim)
+
+install(TARGETS monitor_nav monitor_nav_sim bench_planner nav_sim_round
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  monitor_add_gtest(monitor_nav_test
+    test/footprint_safety_test.cc
+    test/costmap_planner_test.cc
+    test/path_follower_test.cc
+    test/route_test.cc
+    test/route_follower_test.cc
+    test/params_files_test.cc
+  )
+  target_link_libraries(monitor_nav_test monitor_nav_sim)
+  target_compile_definitions(monitor_nav_test PRIVATE
+    MONITOR_PARAMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../params")
+endif()

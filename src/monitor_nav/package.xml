@@ -13,6 +13,6 @@
   <depend>monitor_common</depend>
   <depend>monitor_map</depend>
   <depend>yaml-cpp</depend>
-  <test_depend>monitor_sim</test_depend>
+  <depend>monitor_sim</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace monitor_nav {
@@ -50,6 +51,12 @@ uint8_t Costmap::CostAt(const Eigen::Vector2d& p) const {
   return Cost(cx, cy);
 }
 
+double Costmap::DistanceAt(const Eigen::Vector2d& p) const {
+  int cx, cy;
+  if (!grid_.WorldToCell(p, &cx, &cy)) return 0.0;
+  return distance_m_[Index(cx, cy)];
+}
+
 void Costmap::MarkObstacle(const Eigen::Vector2d& p) {
   int cx, cy;
   if (p.allFinite() && grid_.WorldToCell(p, &cx, &cy)) obstacle_[Index(cx, cy)] = 1;
@@ -71,7 +78,8 @@ void Costmap::UpdateFromScan(const Eigen::Vector2d& origin, const std::vector<Ei
     const int steps = static_cast<int>(clear_to / (0.5 * res));
     int hit_cx = -1, hit_cy = -1;
     const bool marks = k < hit.size() && hit[k] && range <= options_.obstacle_range_m;
-    if (marks) grid_.WorldToCell(end, &hit_cx, &hit_cy);
+    // WorldToCell writes the cell even when it is off the grid: keep -1 then.
+    if (marks && !grid_.WorldToCell(end, &hit_cx, &hit_cy)) hit_cx = hit_cy = -1;
     for (int i = 0; i < steps; ++i) {
       const Eigen::Vector2d p = origin + d * ((i * 0.5 * res) / range);
       int cx, cy;
@@ -84,46 +92,80 @@ void Costmap::UpdateFromScan(const Eigen::Vector2d& origin, const std::vector<Ei
   }
 }
 
+namespace {
+
+// "No obstacle" in the distance transform: large but finite, so the parabola algebra stays defined.
+constexpr double kFar = 1e20;
+
+// 1D squared Euclidean distance transform (Felzenszwalb & Huttenlocher, "Distance Transforms of
+// Sampled Functions"): d[q] = min_p (q - p)^2 + f[p]. v and z are scratch of size n and n + 1.
+void Edt1d(const double* f, int n, double* d, int* v, double* z) {
+  const double inf = std::numeric_limits<double>::infinity();
+  int k = 0;
+  v[0] = 0;
+  z[0] = -inf;
+  z[1] = inf;
+  auto intersection = [&](int q, int p) {
+    return ((f[q] + static_cast<double>(q) * q) - (f[p] + static_cast<double>(p) * p)) /
+           (2.0 * (q - p));
+  };
+  for (int q = 1; q < n; ++q) {
+    double s = intersection(q, v[k]);
+    while (s <= z[k]) {
+      --k;
+      s = intersection(q, v[k]);
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = inf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    d[q] = static_cast<double>(q - v[k]) * (q - v[k]) + f[v[k]];
+  }
+}
+
+}  // namespace
+
 void Costmap::Inflate() {
   const int w = grid_.width, h = grid_.height;
   const double res = grid_.resolution_m;
-  const int r = static_cast<int>(std::ceil(options_.inflation_radius_m / res));
-  // Kernel of costs by cell offset.
-  std::vector<uint8_t> kernel((2 * r + 1) * (2 * r + 1), 0);
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const double d = std::hypot(dx, dy) * res;
-      uint8_t c = 0;
-      if (dx == 0 && dy == 0) {
-        c = kLethal;
-      } else if (d <= inscribed_radius_m_) {
-        c = kInscribed;
-      } else if (d <= options_.inflation_radius_m) {
-        c = static_cast<uint8_t>(
-            std::floor(252.0 * std::exp(-options_.cost_scaling_factor * (d - inscribed_radius_m_))));
-      }
-      kernel[(dy + r) * (2 * r + 1) + (dx + r)] = c;
-    }
+  // Exact squared distance [cells^2] from every cell centre to the nearest obstacle cell centre:
+  // columns, then rows. Costs are a decreasing function of that distance, so this equals taking
+  // the maximum of the per-obstacle kernels (costmap_2d's inflation), in O(cells).
+  std::vector<double> dist(static_cast<size_t>(w) * h);
+  const int n = std::max(w, h);
+  std::vector<double> f(n), d(n), z(n + 1);
+  std::vector<int> v(n);
+  for (int x = 0; x < w; ++x) {
+    for (int y = 0; y < h; ++y) f[y] = obstacle_[Index(x, y)] ? 0.0 : kFar;
+    Edt1d(f.data(), h, d.data(), v.data(), z.data());
+    for (int y = 0; y < h; ++y) dist[Index(x, y)] = d[y];
+  }
+  for (int y = 0; y < h; ++y) {
+    double* row = &dist[Index(0, y)];
+    std::copy(row, row + w, f.begin());
+    Edt1d(f.data(), w, row, v.data(), z.data());
   }
   cost_.assign(static_cast<size_t>(w) * h, kFree);
-  for (int cy = 0; cy < h; ++cy) {
-    for (int cx = 0; cx < w; ++cx) {
-      if (!obstacle_[Index(cx, cy)]) continue;
-      // Interior obstacle cells (all 4 neighbours obstacles) add nothing their neighbours do not.
-      const bool interior = cx > 0 && cy > 0 && cx < w - 1 && cy < h - 1 &&
-                            obstacle_[Index(cx - 1, cy)] && obstacle_[Index(cx + 1, cy)] &&
-                            obstacle_[Index(cx, cy - 1)] && obstacle_[Index(cx, cy + 1)];
-      if (interior) {
-        cost_[Index(cx, cy)] = kLethal;
-        continue;
-      }
-      const int y0 = std::max(0, cy - r), y1 = std::min(h - 1, cy + r);
-      const int x0 = std::max(0, cx - r), x1 = std::min(w - 1, cx + r);
-      for (int y = y0; y <= y1; ++y) {
-        const uint8_t* krow = &kernel[(y - cy + r) * (2 * r + 1) + (x0 - cx + r)];
-        uint8_t* crow = &cost_[Index(x0, y)];
-        for (int x = 0; x <= x1 - x0; ++x) crow[x] = std::max(crow[x], krow[x]);
-      }
+  distance_m_.resize(cost_.size());
+  for (size_t i = 0; i < cost_.size(); ++i) {
+    distance_m_[i] = static_cast<float>(std::sqrt(std::min(dist[i], 1e12)) * res);
+  }
+  const double inscribed2 = inscribed_radius_m_ * inscribed_radius_m_ / (res * res);
+  const double inflation2 = options_.inflation_radius_m * options_.inflation_radius_m / (res * res);
+  for (size_t i = 0; i < cost_.size(); ++i) {
+    const double d2 = dist[i];
+    if (d2 == 0.0) {
+      cost_[i] = kLethal;
+    } else if (d2 <= inscribed2 + 1e-6) {
+      cost_[i] = kInscribed;
+    } else if (d2 <= inflation2 + 1e-6) {
+      const double dm = std::sqrt(d2) * res;
+      cost_[i] = static_cast<uint8_t>(
+          std::floor(252.0 * std::exp(-options_.cost_scaling_factor * (dm - inscribed_radius_m_))));
     }
   }
   if (options_.unknown_is_obstacle) {

@@ -25,6 +25,7 @@ std::string ControllerOptions::Validate() const {
       .NonNegative("goal_slowdown_m", goal_slowdown_m)
       .InRange("min_linear_m_s", min_linear_m_s, 0.0, max_linear_m_s)
       .NonNegative("obstacle_check_m", obstacle_check_m)
+      .NonNegative("collision_margin_m", collision_margin_m)
       .error();
 }
 
@@ -39,7 +40,7 @@ const char* FollowStatusName(FollowStatus s) {
 }
 
 PathFollower::PathFollower(const ControllerOptions& options, const Footprint& footprint)
-    : options_(options), footprint_(footprint), perimeter_(footprint.Perimeter(0.05)) {}
+    : options_(options), footprint_(footprint) {}
 
 void PathFollower::SetPath(const std::vector<Eigen::Vector2d>& path, double speed_m_s) {
   path_.clear();
@@ -106,16 +107,45 @@ double PathFollower::Project(const Eigen::Vector2d& p, double from_m) const {
   return best_s;
 }
 
-bool PathFollower::PoseInCollision(const Costmap& costmap, const Pose2d& pose) const {
-  if (costmap.CostAt(pose.position()) >= Costmap::kInscribed &&
-      costmap.CostAt(pose.position()) != Costmap::kUnknown) {
-    return true;
+void PathFollower::Relocate(const Eigen::Vector2d& p) {
+  double best_s = 0.0, best_d = std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i < path_.size(); ++i) {
+    const Eigen::Vector2d a = path_[i - 1], ab = path_[i] - a;
+    const double len = cumulative_[i] - cumulative_[i - 1];
+    const double t = std::clamp((p - a).dot(ab) / (len * len), 0.0, 1.0);
+    const double d = (a + ab * t - p).norm();
+    if (d < best_d) {
+      best_d = d;
+      best_s = cumulative_[i - 1] + t * len;
+    }
   }
+  progress_m_ = best_s;
+}
+
+bool PathFollower::PoseInCollision(const Costmap& costmap, const Pose2d& pose) const {
+  const double res = costmap.grid().resolution_m;
+  if (perimeter_res_ != res) {
+    // Grown rectangle: the same footprint with the margin added to the padding.
+    const double m = options_.collision_margin_m;
+    FootprintOptions grown;
+    grown.length_m = 2.0 * (footprint_.half_length_m() + m);
+    grown.width_m = 2.0 * (footprint_.half_width_m() + m);
+    grown.center_offset_x_m = footprint_.center_x_m();
+    grown.padding_m = 0.0;
+    perimeter_ = Footprint(grown).Perimeter(0.5 * res);
+    // Interior points too, so that an obstacle wholly under the footprint is found.
+    for (double x = -grown.length_m / 2 + res; x < grown.length_m / 2; x += res) {
+      for (double y = -grown.width_m / 2 + res; y < grown.width_m / 2; y += res) {
+        perimeter_.push_back({grown.center_offset_x_m + x, y});
+      }
+    }
+    perimeter_res_ = res;
+  }
+  if (costmap.CostAt(pose.position()) == Costmap::kLethal) return true;
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
   for (const auto& q : perimeter_) {
     const Eigen::Vector2d p(pose.x_m + c * q.x() - s * q.y(), pose.y_m + s * q.x() + c * q.y());
-    const uint8_t cost = costmap.CostAt(p);
-    if (cost == Costmap::kLethal) return true;
+    if (costmap.CostAt(p) == Costmap::kLethal) return true;
   }
   return false;
 }

@@ -77,7 +77,8 @@ double SafetyLayer::MinClearanceAlongArc(double v, double w, double travel_m,
   return best;
 }
 
-SafetyResult SafetyLayer::Filter(const VelocityCommand& in, const std::vector<Eigen::Vector2d>& pts,
+SafetyResult SafetyLayer::Filter(const VelocityCommand& in,
+                                 const std::vector<Eigen::Vector2d>& all_pts,
                                  double scan_age_s, bool localization_ok) const {
   SafetyResult out;
   out.min_clearance_m = std::numeric_limits<double>::infinity();
@@ -102,7 +103,7 @@ SafetyResult SafetyLayer::Filter(const VelocityCommand& in, const std::vector<Ei
   cmd.w_rad_s = std::clamp(in.w_rad_s, -options_.max_angular_rad_s, options_.max_angular_rad_s);
   if (cmd.v_m_s == 0.0 && cmd.w_rad_s == 0.0) {
     out.command = cmd;
-    out.min_clearance_m = ClearanceAt(Eigen::Vector3d::Zero(), pts);
+    out.min_clearance_m = ClearanceAt(Eigen::Vector3d::Zero(), all_pts);
     return out;
   }
   const double r = footprint_.circumscribed_radius_m();
@@ -110,17 +111,23 @@ SafetyResult SafetyLayer::Filter(const VelocityCommand& in, const std::vector<Ei
   const double braking_m = speed * speed / (2.0 * options_.braking_decel_m_s2);
   const double horizon_m = braking_m + options_.slowdown_distance_m;
   const double step = options_.prediction_step_m;
+  // Only points the footprint can reach within the look-ahead matter.
+  const double reach = r + horizon_m + options_.slowdown_distance_m + step;
+  std::vector<Eigen::Vector2d> near_pts;
+  for (const auto& p : all_pts) {
+    if (p.allFinite() && p.squaredNorm() <= reach * reach) near_pts.push_back(p);
+  }
+  const std::vector<Eigen::Vector2d>& pts = near_pts;
   const double now = ClearanceAt(Eigen::Vector3d::Zero(), pts);
   // What the footprint sweeps while braking, and over the whole look-ahead.
   const double near = MinClearanceAlongArc(cmd.v_m_s, cmd.w_rad_s, braking_m + step, pts);
   const double along = MinClearanceAlongArc(cmd.v_m_s, cmd.w_rad_s, horizon_m, pts);
   out.min_clearance_m = along;
   // A motion that never gets closer than it is now (backing away, turning away) is allowed.
-  // The start pose is excluded so that the comparison with `now` means something; 1 mm of slack
-  // absorbs the discretization of the sweep.
+  // A motion whose whole look-ahead sweep never comes closer to any point than the footprint is
+  // now is let through (the start pose is excluded; 1 mm of slack absorbs the discretization).
   const bool receding =
-      MinClearanceAlongArc(cmd.v_m_s, cmd.w_rad_s, braking_m + step, pts, true) >= now - 1e-3 &&
-      MinClearanceAlongArc(cmd.v_m_s, cmd.w_rad_s, 2.0 * step, pts, true) > now;
+      MinClearanceAlongArc(cmd.v_m_s, cmd.w_rad_s, horizon_m, pts, true) >= now - 1e-3;
   if (near < options_.stop_distance_m && !receding) {
     return stop(SafetyState::kStoppedObstacle,
                 "obstacle " + std::to_string(std::max(near, 0.0)) +

@@ -54,6 +54,9 @@ class Costmap {
   // Cost at a map-frame point; kUnknown off the grid.
   uint8_t CostAt(const Eigen::Vector2d& p_map) const;
   bool Obstacle(int cx, int cy) const { return obstacle_[Index(cx, cy)] != 0; }
+  // Distance [m] from the centre of the cell containing p_map to the nearest obstacle cell centre
+  // (as of the last Inflate()); 0 off the grid, a large value when there is no obstacle.
+  double DistanceAt(const Eigen::Vector2d& p_map) const;
 
   // Ray tracing from the sensor origin to each end point (map frame). hit[k] false: no return
   // (the ray only clears, up to raytrace_range_m). Non-finite end points are skipped. Call
@@ -77,6 +80,7 @@ class Costmap {
   CostmapOptions options_;
   double inscribed_radius_m_;
   std::vector<uint8_t> static_obstacle_, unknown_, obstacle_, cost_;
+  std::vector<float> distance_m_;
 };
 
 }  // namespace monitor_nav

@@ -46,6 +46,7 @@ class Footprint {
   double circumscribed_radius_m() const { return circumscribed_radius_m_; }
   double half_length_m() const { return half_length_m_; }
   double half_width_m() const { return half_width_m_; }
+  double center_x_m() const { return center_x_m_; }
 
  private:
   double half_length_m_, half_width_m_, center_x_m_;

@@ -43,6 +43,7 @@ struct ControllerOptions {
   double goal_slowdown_m = 0.30;          // speed ramps down over this distance to the end [m]
   double min_linear_m_s = 0.02;           // speed floor while driving (avoids stalling) [m/s]
   double obstacle_check_m = 0.60;         // path length ahead checked for obstacles [m], >= 0
+  double collision_margin_m = 0.0;        // added to the footprint in the obstacle check [m]
 
   template <class V>
   void Visit(V& v) {
@@ -57,6 +58,7 @@ struct ControllerOptions {
     v("goal_slowdown_m", goal_slowdown_m);
     v("min_linear_m_s", min_linear_m_s);
     v("obstacle_check_m", obstacle_check_m);
+    v("collision_margin_m", collision_margin_m);
   }
   std::string Validate() const;
 };
@@ -81,6 +83,9 @@ class PathFollower {
   void SetPath(const std::vector<Eigen::Vector2d>& path_map, double speed_m_s);
   void ClearPath();
   void SetLateralOffset(double offset_m) { lateral_offset_m_ = offset_m; }
+  double lateral_offset_m() const { return lateral_offset_m_; }
+  // Moves the projection to the point of the whole path nearest to p (after a detour).
+  void Relocate(const Eigen::Vector2d& p);
   // The velocities the base is executing (after the safety layer), for the acceleration limits.
   void SetCurrentVelocity(const VelocityCommand& v) { last_ = v; }
 
@@ -88,7 +93,9 @@ class PathFollower {
   // braking command (within the deceleration limit) and kBlocked.
   FollowOutput Step(const Pose2d& pose, double dt_s, const Costmap* costmap);
 
-  // True when the footprint at `pose` touches a lethal cell or its origin an inscribed one.
+  // True when the footprint (grown by collision_margin_m) at `pose` covers the centre of a lethal
+  // cell: its boundary is sampled at half the cell size, and a lethal cell under the base_link
+  // origin counts too.
   bool PoseInCollision(const Costmap& costmap, const Pose2d& pose) const;
   // Arc length of the first path pose between from_m and to_m that is in collision, -1 if none.
   double FirstBlocked(const Costmap& costmap, double from_m, double to_m) const;
@@ -107,7 +114,8 @@ class PathFollower {
 
   ControllerOptions options_;
   Footprint footprint_;
-  std::vector<Eigen::Vector2d> perimeter_;
+  mutable std::vector<Eigen::Vector2d> perimeter_;  // of the grown footprint, per resolution
+  mutable double perimeter_res_ = -1.0;
   std::vector<Eigen::Vector2d> path_;
   std::vector<double> cumulative_;
   double speed_m_s_ = 0.0, progress_m_ = 0.0, lateral_offset_m_ = 0.0;

@@ -1,0 +1,76 @@
+# Navigation (monitor_nav; method in docs/navigation.md). Two sections: `navigator` (goals from
+# /move_base_simple/goal and the goal interface) and `route_follower` (inventory rounds). Every key
+# with its default; lengths in metres, angles in radians, times in seconds.
+navigator:
+  yaw_tolerance_rad: 0.10     # goal heading reached within
+  replan_period_s: 2.0        # replanning period while following
+  blocked_wait_s: 2.0         # blocked longer than this: recovery
+  rotate_speed_rad_s: 0.4     # recovery: turn on the spot
+  backoff_distance_m: 0.20    # recovery: back off this far (when the rear is free)
+  backoff_speed_m_s: 0.05
+  max_recoveries: 2           # rounds of recovery before the goal is aborted as blocked
+  footprint: {length_m: 0.62, width_m: 0.58, center_offset_x_m: 0.0, padding_m: 0.02}
+  controller:
+    lookahead_m: 0.35
+    max_linear_m_s: 0.30
+    max_angular_rad_s: 0.8
+    max_linear_accel_m_s2: 0.3
+    max_angular_accel_rad_s2: 1.5
+    rotate_in_place_rad: 0.6
+    heading_gain: 2.0
+    goal_tolerance_m: 0.03
+    goal_slowdown_m: 0.30
+    min_linear_m_s: 0.02
+    obstacle_check_m: 0.60
+    collision_margin_m: 0.0
+  costmap:
+    inflation_radius_m: 0.60
+    cost_scaling_factor: 8.0
+    obstacle_range_m: 4.0
+    raytrace_range_m: 5.0
+    occupied_percent: 65
+    unknown_is_obstacle: false
+  planner:
+    cost_weight: 3.0
+    goal_tolerance_m: 0.10
+route_follower:
+  shelf_gain: 0.2             # low-pass gain of the shelf-face estimate per valid fit
+  shelf_gate_m: 0.15          # fits farther than this from the map's expectation are ignored
+  max_offset_m: 0.15          # largest lateral shift of the tracked line
+  rejoin_ahead_m: 0.8         # detour goal: route point this far beyond the blocked pose
+  rejoin_clearance_m: 0.15    # detour goal: clearance beyond the circumscribed radius
+  blocked_wait_s: 1.0         # wait for a blocked route to clear before detouring
+  detour_timeout_s: 60.0      # blocked longer than this: the round fails
+  footprint: {length_m: 0.62, width_m: 0.58, center_offset_x_m: 0.0, padding_m: 0.02}
+  controller:
+    lookahead_m: 0.35
+    max_linear_m_s: 0.30
+    max_angular_rad_s: 0.8
+    max_linear_accel_m_s2: 0.3
+    max_angular_accel_rad_s2: 1.5
+    rotate_in_place_rad: 0.6
+    heading_gain: 2.0
+    goal_tolerance_m: 0.03
+    goal_slowdown_m: 0.30
+    min_linear_m_s: 0.02
+    obstacle_check_m: 0.60
+    collision_margin_m: 0.0
+  costmap:
+    inflation_radius_m: 0.60
+    cost_scaling_factor: 8.0
+    obstacle_range_m: 4.0
+    raytrace_range_m: 5.0
+    occupied_percent: 65
+    unknown_is_obstacle: false
+  planner:
+    cost_weight: 3.0
+    goal_tolerance_m: 0.10
+  shelf:
+    window_back_m: 0.40
+    window_front_m: 0.60
+    min_distance_m: 0.20
+    max_distance_m: 1.50
+    inlier_distance_m: 0.03
+    min_points: 15
+    min_extent_m: 0.40
+    max_angle_rad: 0.25

@@ -1,0 +1,122 @@
+// Inventory route follower: drives the segments of an InventoryRoute in order for its number of
+// rounds at the route speed, one segment at a time (pure pursuit on the segment, a turn on the
+// spot at each waypoint). Along a shelf segment it fits a line to the scan points on the shelf side
+// and shifts the tracked line so that the measured distance to the shelf face equals the segment's
+// standoff (the map gives the route, the scan the fine lateral position). When the segment ahead is
+// blocked in the costmap (static map plus scan obstacles) it brakes, waits blocked_wait_s, then
+// plans a detour (A*) to a free route point beyond the obstacle and rejoins the route there; a
+// segment still blocked after detour_timeout_s fails the round, and so does a robot the safety
+// layer holds still (commanded motion, zero executed) for that long. Not thread-safe.
+#ifndef MONITOR_NAV_ROUTE_FOLLOWER_H_
+#define MONITOR_NAV_ROUTE_FOLLOWER_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "monitor_common/options.h"
+#include "monitor_map/occupancy_grid.h"
+#include "monitor_nav/costmap.h"
+#include "monitor_nav/grid_planner.h"
+#include "monitor_nav/path_follower.h"
+#include "monitor_nav/route.h"
+#include "monitor_nav/shelf_distance.h"
+
+namespace monitor_nav {
+
+struct RouteFollowerOptions {
+  double shelf_gain = 0.2;         // low-pass gain of the shelf-face estimate per valid fit, (0, 1]
+  double shelf_gate_m = 0.15;      // fits farther than this from the map's expectation are ignored [m]
+  double max_offset_m = 0.15;      // largest lateral shift of the tracked line [m]
+  double rejoin_ahead_m = 0.8;     // detour goal: route point this far beyond the blocked pose [m]
+  double rejoin_clearance_m = 0.15;  // detour goal: clearance beyond the circumscribed radius [m]
+  double blocked_wait_s = 1.0;     // wait for a blocked route to clear before detouring [s]
+  double detour_timeout_s = 60.0;  // blocked longer than this: the round fails [s]
+  FootprintOptions footprint;
+  ControllerOptions controller;
+  CostmapOptions costmap;
+  PlannerOptions planner;
+  ShelfDistanceOptions shelf;
+
+  template <class V>
+  void Visit(V& v) {
+    v("shelf_gain", shelf_gain);
+    v("shelf_gate_m", shelf_gate_m);
+    v("max_offset_m", max_offset_m);
+    v("rejoin_ahead_m", rejoin_ahead_m);
+    v("rejoin_clearance_m", rejoin_clearance_m);
+    v("blocked_wait_s", blocked_wait_s);
+    v("detour_timeout_s", detour_timeout_s);
+    v("footprint", footprint);
+    v("controller", controller);
+    v("costmap", costmap);
+    v("planner", planner);
+    v("shelf", shelf);
+  }
+  std::string Validate() const;
+};
+
+enum class RouteState { kIdle, kFollowing, kWaiting, kDetour, kFinished, kFailed };
+const char* RouteStateName(RouteState s);
+
+// One scan in the map frame: sensor origin, ray end points, and whether each ray returned.
+struct ScanMap {
+  Eigen::Vector2d origin_map = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> ends_map;
+  std::vector<bool> hit;
+};
+
+struct RouteFeedback {
+  RouteState state = RouteState::kIdle;
+  int round = 0;    // 0-based
+  int segment = 0;  // 0-based
+  bool on_shelf = false;
+  ShelfFit shelf_fit;             // latest fit on a shelf segment
+  double shelf_error_m = 0.0;     // measured shelf distance minus standoff (valid fits) [m]
+  double lateral_offset_m = 0.0;  // current shift of the tracked line [m]
+  int detours = 0;
+  std::string message;
+};
+
+class RouteFollower {
+ public:
+  // map: the static map the route lives in (map frame).
+  RouteFollower(const InventoryRoute& route, const RouteFollowerOptions& options,
+                const monitor_map::OccupancyGrid& map);
+
+  void Start();
+  // One control step at time t_s: the pose of base_link in the map, the latest scan in the map
+  // frame and the same scan's hit points in base_link (for the shelf fit). Returns the command
+  // for the safety layer.
+  VelocityCommand Update(double t_s, const Pose2d& pose, const ScanMap& scan,
+                         const std::vector<Eigen::Vector2d>& points_base);
+  // The base's executed velocity (after the safety layer), for the acceleration limits.
+  void SetCurrentVelocity(const VelocityCommand& v);
+
+  const RouteFeedback& feedback() const { return feedback_; }
+  const Costmap& costmap() const { return costmap_; }
+  const std::vector<Eigen::Vector2d>& detour_path() const { return detour_.path(); }
+
+ private:
+  VelocityCommand Step(double t_s, double dt, const Pose2d& pose,
+                       const std::vector<Eigen::Vector2d>& points_base);
+  void BeginSegment(int segment);
+  void UpdateShelfOffset(const Pose2d& pose, const std::vector<Eigen::Vector2d>& points_base);
+  bool PlanDetour(const Pose2d& pose, double blocked_at_m);
+
+  InventoryRoute route_;
+  RouteFollowerOptions options_;
+  Footprint footprint_;
+  Costmap costmap_;
+  GridPlanner planner_;
+  PathFollower segment_, detour_;
+  RouteFeedback feedback_;
+  double last_t_s_ = -1.0, blocked_since_s_ = -1.0, stalled_since_s_ = -1.0;
+  double face_estimate_m_ = 0.0;
+  bool have_face_ = false;
+  VelocityCommand current_, commanded_;
+};
+
+}  // namespace monitor_nav
+
+#endif  // MONITOR_NAV_ROUTE_FOLLOWER_H_

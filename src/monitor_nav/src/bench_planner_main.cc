@@ -1,0 +1,109 @@
+// bench_planner --map M.yaml [--params navigation.yaml] [--pairs N] [--min-distance D] [--seed S]
+// Plans N paths between random free cells at least D metres apart (straight line) on the
+// inflated map (costmap and planner options from the `navigator` section of the params file) and
+// prints the costmap build time and the median and maximum planning times.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "monitor_map/map_io.h"
+#include "monitor_nav/costmap.h"
+#include "monitor_nav/grid_planner.h"
+#include "monitor_nav/navigator.h"
+
+namespace {
+
+int Usage() {
+  std::cerr << "usage: bench_planner --map M.yaml [--params navigation.yaml] [--pairs N] "
+               "[--min-distance D] [--seed S]\n";
+  return 2;
+}
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string map_path, params_path;
+  int pairs = 20;
+  double min_distance = 20.0;
+  unsigned seed = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) return Usage();
+    const std::string v = argv[++i];
+    try {
+      if (a == "--map") map_path = v;
+      else if (a == "--params") params_path = v;
+      else if (a == "--pairs") pairs = std::stoi(v);
+      else if (a == "--min-distance") min_distance = std::stod(v);
+      else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(v));
+      else return Usage();
+    } catch (const std::exception&) {
+      return Usage();
+    }
+  }
+  if (map_path.empty() || pairs < 1) return Usage();
+  try {
+    monitor_nav::NavigatorOptions options;
+    if (!params_path.empty()) {
+      options = monitor_common::OptionsFromYamlFile<monitor_nav::NavigatorOptions>(params_path,
+                                                                                   "navigator");
+    }
+    const monitor_map::OccupancyGrid map = monitor_map::LoadMap(map_path);
+    auto t0 = std::chrono::steady_clock::now();
+    const monitor_nav::Costmap costmap(map, options.costmap,
+                                       monitor_nav::Footprint(options.footprint).inscribed_radius_m());
+    const double costmap_ms = MsSince(t0);
+    std::vector<std::pair<int, int>> free_cells;
+    for (int y = 0; y < map.height; ++y) {
+      for (int x = 0; x < map.width; ++x) {
+        if (map.At(x, y) == 0 && costmap.Cost(x, y) == monitor_nav::Costmap::kFree) {
+          free_cells.push_back({x, y});
+        }
+      }
+    }
+    if (free_cells.empty()) throw std::runtime_error(map_path + ": no free cell");
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<size_t> pick(0, free_cells.size() - 1);
+    const monitor_nav::GridPlanner planner(options.planner);
+    std::vector<double> ms;
+    int ok = 0, attempts = 0;
+    double longest = 0.0;
+    while (static_cast<int>(ms.size()) < pairs && attempts < 100 * pairs) {
+      ++attempts;
+      const auto a = free_cells[pick(rng)], b = free_cells[pick(rng)];
+      const Eigen::Vector2d s = map.CellCenter(a.first, a.second);
+      const Eigen::Vector2d g = map.CellCenter(b.first, b.second);
+      if ((s - g).norm() < min_distance) continue;
+      t0 = std::chrono::steady_clock::now();
+      const monitor_nav::PlanResult r = planner.Plan(costmap, s, g);
+      ms.push_back(MsSince(t0));
+      if (r.status == monitor_nav::PlanStatus::kOk) {
+        ++ok;
+        longest = std::max(longest, r.length_m);
+      }
+    }
+    if (ms.empty()) throw std::runtime_error("no start/goal pair far enough apart");
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
+                                            : 0.5 * (sorted[sorted.size() / 2 - 1] +
+                                                     sorted[sorted.size() / 2]);
+    std::printf(
+        "bench_planner: map %dx%d cells at %.3f m, costmap %.1f ms, %zu plans (>= %.1f m apart, "
+        "%d found, longest %.1f m): median %.1f ms, max %.1f ms\n",
+        map.width, map.height, map.resolution_m, costmap_ms, ms.size(), min_distance, ok, longest,
+        median, sorted.back());
+  } catch (const std::exception& e) {
+    std::cerr << "bench_planner: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

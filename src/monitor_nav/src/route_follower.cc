@@ -1,0 +1,244 @@
+#include "monitor_nav/route_follower.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace monitor_nav {
+
+std::string RouteFollowerOptions::Validate() const {
+  return monitor_common::Check()
+      .InRange("shelf_gain", shelf_gain, 1e-3, 1.0)
+      .Positive("shelf_gate_m", shelf_gate_m)
+      .NonNegative("max_offset_m", max_offset_m)
+      .Positive("rejoin_ahead_m", rejoin_ahead_m)
+      .NonNegative("rejoin_clearance_m", rejoin_clearance_m)
+      .NonNegative("blocked_wait_s", blocked_wait_s)
+      .That(detour_timeout_s > blocked_wait_s, "detour_timeout_s", "must be > blocked_wait_s")
+      .Nested("footprint", footprint.Validate())
+      .Nested("controller", controller.Validate())
+      .Nested("costmap", costmap.Validate())
+      .Nested("planner", planner.Validate())
+      .Nested("shelf", shelf.Validate())
+      .That(costmap.inflation_radius_m >= Footprint(footprint).circumscribed_radius_m(),
+            "costmap.inflation_radius_m", "must be >= the footprint's circumscribed radius")
+      .error();
+}
+
+const char* RouteStateName(RouteState s) {
+  switch (s) {
+    case RouteState::kIdle: return "idle";
+    case RouteState::kFollowing: return "following";
+    case RouteState::kWaiting: return "waiting: route blocked";
+    case RouteState::kDetour: return "detour";
+    case RouteState::kFinished: return "finished";
+    case RouteState::kFailed: return "failed";
+  }
+  return "?";
+}
+
+// The costmap inflates by the circumscribed radius: wherever a path cell is below kInscribed the
+// robot can stand in any orientation, so the turns on the spot and the detours need no extra check.
+RouteFollower::RouteFollower(const InventoryRoute& route, const RouteFollowerOptions& options,
+                             const monitor_map::OccupancyGrid& map)
+    : route_(route),
+      options_(options),
+      footprint_(options.footprint),
+      costmap_(map, options.costmap, footprint_.circumscribed_radius_m()),
+      planner_(options.planner),
+      segment_(options.controller, footprint_),
+      detour_(options.controller, footprint_) {}
+
+void RouteFollower::SetCurrentVelocity(const VelocityCommand& v) {
+  current_ = v;
+  segment_.SetCurrentVelocity(v);
+  detour_.SetCurrentVelocity(v);
+}
+
+void RouteFollower::Start() {
+  feedback_ = RouteFeedback();
+  if (route_.segment_count() == 0) {
+    feedback_.state = RouteState::kFailed;
+    feedback_.message = "route has no segment";
+    return;
+  }
+  BeginSegment(0);
+}
+
+void RouteFollower::BeginSegment(int k) {
+  feedback_.segment = k;
+  feedback_.state = RouteState::kFollowing;
+  const RouteWaypoint& a = route_.segment_start(k);
+  segment_.SetPath({a.position_m, route_.segment_end(k).position_m}, route_.speed_m_s);
+  segment_.SetCurrentVelocity(current_);
+  segment_.SetLateralOffset(0.0);
+  feedback_.on_shelf = a.shelf_side != ShelfSide::kNone;
+  feedback_.lateral_offset_m = 0.0;
+  feedback_.message = "round " + std::to_string(feedback_.round + 1) + " segment " +
+                      std::to_string(k + 1) + "/" + std::to_string(route_.segment_count());
+  have_face_ = false;
+  blocked_since_s_ = -1.0;
+}
+
+void RouteFollower::UpdateShelfOffset(const Pose2d& pose,
+                                      const std::vector<Eigen::Vector2d>& points_base) {
+  const RouteWaypoint& wp = route_.segment_start(feedback_.segment);
+  if (wp.shelf_side == ShelfSide::kNone) return;
+  const ShelfFit fit = FitShelfLine(points_base, wp.shelf_side, options_.shelf);
+  feedback_.shelf_fit = fit;
+  const Eigen::Vector2d a = wp.position_m;
+  const Eigen::Vector2d t = (route_.segment_end(feedback_.segment).position_m - a).normalized();
+  const Eigen::Vector2d n(-t.y(), t.x());
+  const double lateral = (pose.position() - a).dot(n);  // robot w.r.t. the route line, left > 0
+  const double side = wp.shelf_side == ShelfSide::kLeft ? 1.0 : -1.0;
+  if (fit.valid) {
+    // Lateral coordinate of the shelf face; the map puts it at side * standoff.
+    const double face = lateral + side * fit.distance_m;
+    if (std::fabs(face - side * wp.standoff_m) <= options_.shelf_gate_m) {
+      face_estimate_m_ =
+          have_face_ ? face_estimate_m_ + options_.shelf_gain * (face - face_estimate_m_) : face;
+      have_face_ = true;
+      feedback_.shelf_error_m = fit.distance_m - wp.standoff_m;
+    }
+  }
+  const double offset =
+      have_face_ ? std::clamp(face_estimate_m_ - side * wp.standoff_m, -options_.max_offset_m,
+                              options_.max_offset_m)
+                 : 0.0;
+  segment_.SetLateralOffset(offset);
+  feedback_.lateral_offset_m = offset;
+}
+
+bool RouteFollower::PlanDetour(const Pose2d& pose, double blocked_at_m) {
+  const double length = segment_.length_m();
+  const Eigen::Vector2d t = segment_.TangentAt(0.0);
+  const double yaw = std::atan2(t.y(), t.x());
+  const Eigen::Vector2d n(-t.y(), t.x());
+  for (double s = std::max(blocked_at_m, segment_.progress_m()) + options_.rejoin_ahead_m;
+       s <= length + 1e-9; s += 0.1) {
+    const Eigen::Vector2d goal = segment_.PointAt(s) + n * segment_.lateral_offset_m();
+    // Far enough from everything to turn on the spot with the safety layer's stop zone clear.
+    const double clearance = footprint_.circumscribed_radius_m() + options_.rejoin_clearance_m;
+    if (segment_.PoseInCollision(costmap_, {goal.x(), goal.y(), yaw}) ||
+        costmap_.DistanceAt(goal) < clearance) {
+      continue;
+    }
+    const PlanResult plan = planner_.Plan(costmap_, pose.position(), goal);
+    if (plan.status != PlanStatus::kOk) {
+      feedback_.message = std::string("detour: ") + PlanStatusName(plan.status);
+      return false;
+    }
+    std::vector<Eigen::Vector2d> path = plan.path_map;
+    path.back() = goal;
+    // Lead-in along the route, so that the robot arrives on it heading along it.
+    for (double ds = 0.05; ds <= 1.5 * options_.controller.lookahead_m && s + ds <= length;
+         ds += 0.05) {
+      const Eigen::Vector2d q = segment_.PointAt(s + ds) + n * segment_.lateral_offset_m();
+      if (costmap_.DistanceAt(q) < clearance) break;
+      path.push_back(q);
+    }
+    detour_.SetPath(path, route_.speed_m_s);
+    detour_.SetCurrentVelocity(current_);
+    ++feedback_.detours;
+    feedback_.message = "detour of " + std::to_string(plan.length_m) + " m";
+    return true;
+  }
+  feedback_.message = "detour: no free route point beyond the obstacle on this segment";
+  return false;
+}
+
+VelocityCommand RouteFollower::Update(double t_s, const Pose2d& pose, const ScanMap& scan,
+                                      const std::vector<Eigen::Vector2d>& points_base) {
+  const double dt = last_t_s_ < 0.0 ? 0.1 : std::clamp(t_s - last_t_s_, 1e-3, 0.5);
+  last_t_s_ = t_s;
+  const RouteState state = feedback_.state;
+  if (state == RouteState::kIdle || state == RouteState::kFinished ||
+      state == RouteState::kFailed) {
+    return VelocityCommand();
+  }
+  costmap_.UpdateFromScan(scan.origin_map, scan.ends_map, scan.hit);
+  costmap_.Inflate();
+  // Held still by the safety layer while commanding motion.
+  const bool stalled = (commanded_.v_m_s != 0.0 || commanded_.w_rad_s != 0.0) &&
+                       current_.v_m_s == 0.0 && current_.w_rad_s == 0.0;
+  if (!stalled) {
+    stalled_since_s_ = -1.0;
+  } else if (stalled_since_s_ < 0.0) {
+    stalled_since_s_ = t_s;
+  } else if (t_s - stalled_since_s_ > options_.detour_timeout_s) {
+    feedback_.state = RouteState::kFailed;
+    feedback_.message = "held by the safety layer for " + std::to_string(t_s - stalled_since_s_) +
+                        " s";
+    return VelocityCommand();
+  }
+  const VelocityCommand cmd = Step(t_s, dt, pose, points_base);
+  commanded_ = cmd;
+  return cmd;
+}
+
+VelocityCommand RouteFollower::Step(double t_s, double dt, const Pose2d& pose,
+                                    const std::vector<Eigen::Vector2d>& points_base) {
+  const RouteState state = feedback_.state;
+
+  if (state == RouteState::kDetour) {
+    const FollowOutput out = detour_.Step(pose, dt, &costmap_);
+    if (out.status == FollowStatus::kGoalReached) {
+      segment_.Relocate(pose.position());
+      feedback_.state = RouteState::kFollowing;
+      blocked_since_s_ = -1.0;
+    } else if (out.status == FollowStatus::kBlocked || out.status == FollowStatus::kNoPath) {
+      // Replanned detours that keep getting blocked count towards the same timeout.
+      if (blocked_since_s_ < 0.0) blocked_since_s_ = t_s;
+      if (t_s - blocked_since_s_ > options_.detour_timeout_s) {
+        feedback_.state = RouteState::kFailed;
+        feedback_.message = "route blocked for " + std::to_string(t_s - blocked_since_s_) + " s";
+      } else if (!PlanDetour(pose, segment_.Project(pose.position(), segment_.progress_m()))) {
+        feedback_.state = RouteState::kWaiting;
+      }
+    } else {
+      blocked_since_s_ = -1.0;
+    }
+    segment_.SetCurrentVelocity(out.command);
+    return out.command;
+  }
+
+  if (state == RouteState::kFollowing) UpdateShelfOffset(pose, points_base);
+  const FollowOutput out = segment_.Step(pose, dt, &costmap_);
+  detour_.SetCurrentVelocity(out.command);
+  if (out.status == FollowStatus::kGoalReached) {
+    int next = feedback_.segment + 1;
+    if (next >= route_.segment_count()) {
+      next = 0;
+      if (++feedback_.round >= route_.rounds) {
+        feedback_.state = RouteState::kFinished;
+        feedback_.message = "route completed: " + std::to_string(route_.rounds) + " round(s)";
+        return out.command;
+      }
+      // An open route returns to its first waypoint through a planned transit.
+      if (!route_.closed) {
+        feedback_.segment = 0;
+        BeginSegment(0);
+        if (PlanDetour(pose, -options_.rejoin_ahead_m)) feedback_.state = RouteState::kDetour;
+        return out.command;
+      }
+    }
+    BeginSegment(next);
+    return out.command;
+  }
+  if (out.status == FollowStatus::kBlocked) {
+    if (blocked_since_s_ < 0.0) blocked_since_s_ = t_s;
+    feedback_.state = RouteState::kWaiting;
+    const double waited = t_s - blocked_since_s_;
+    if (waited > options_.detour_timeout_s) {
+      feedback_.state = RouteState::kFailed;
+      feedback_.message = "route blocked for " + std::to_string(waited) + " s";
+    } else if (waited >= options_.blocked_wait_s && PlanDetour(pose, out.blocked_at_m)) {
+      feedback_.state = RouteState::kDetour;
+    }
+    return out.command;
+  }
+  feedback_.state = RouteState::kFollowing;
+  blocked_since_s_ = -1.0;
+  return out.command;
+}
+
+}  // namespace monitor_nav

@@ -1,0 +1,102 @@
+// Closed-loop rounds in the simulator's shop A world (params/scenarios/shop_A.yaml) with the
+// shipped route params/routes/shop_A.yaml.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "monitor_nav/route_follower.h"
+#include "monitor_nav/sim_round.h"
+#include "monitor_sim/scenario.h"
+
+namespace monitor_nav {
+namespace {
+
+const std::string kParams = MONITOR_PARAMS_DIR;
+
+monitor_sim::Object Box(const std::string& name, double x, double y, double size) {
+  monitor_sim::Object o;
+  o.name = name;
+  o.center_m = {x, y};
+  o.length_m = size;
+  o.depth_m = size;
+  o.height_m = 1.0;
+  return o;
+}
+
+struct RoundSetup {
+  monitor_sim::Scenario scenario = monitor_sim::LoadScenario(kParams + "/scenarios/shop_A.yaml");
+  InventoryRoute route = LoadRoute(kParams + "/routes/shop_A.yaml");
+  RouteFollowerOptions follower;
+  SafetyOptions safety;
+  SimRoundOptions sim;
+  RoundSetup() {
+    route.rounds = 1;
+    sim.scan_beams = 360;
+  }
+};
+
+// The acceptance run: a box on the route (westbound leg, in front of the rack), localization off
+// by 6 cm towards the shelf. Zero contacts, the round completed with a detour, and the distance to
+// the shelf within +-5 cm over >= 90 % of the shelf length.
+TEST(RouteFollowerClosedLoopTest, ObstacleOnRouteNoContactRoundCompleted) {
+  RoundSetup s;
+  s.sim.obstacles.push_back(Box("box", 4.5, 3.2, 0.3));
+  s.sim.localization_bias_m = {0.0, 0.06};
+  const SimRoundResult r = RunSimRound(s.scenario, s.route, s.follower, s.safety, s.sim);
+  EXPECT_TRUE(r.completed) << r.message;
+  EXPECT_EQ(r.contacts, 0);
+  EXPECT_GT(r.min_clearance_m, 0.0);
+  EXPECT_GE(r.detours, 1);
+  ASSERT_GT(r.shelf_bins, 0);
+  for (const auto& st : r.segments) {
+    EXPECT_GE(st.fraction(), 0.90) << "segment " << st.segment << " rms " << st.rms_m << " max "
+                                   << st.max_abs_m;
+  }
+  RecordProperty("shelf_fraction", std::to_string(r.shelf_fraction()));
+}
+
+// Without the scan correction (gate closed) the same localization error moves the robot off the
+// standoff: shows the test above depends on the shelf fit.
+TEST(RouteFollowerClosedLoopTest, WithoutShelfFitTheBiasShows) {
+  RoundSetup s;
+  s.sim.localization_bias_m = {0.0, 0.07};
+  s.follower.shelf_gate_m = 1e-6;
+  const SimRoundResult r = RunSimRound(s.scenario, s.route, s.follower, s.safety, s.sim);
+  EXPECT_TRUE(r.completed) << r.message;
+  EXPECT_LT(r.shelf_fraction(), 0.5);
+}
+
+// A wall across the whole aisle: the follower stops, finds no detour and fails; no contact.
+TEST(RouteFollowerClosedLoopTest, BlockedAisleFailsWithoutContact) {
+  RoundSetup s;
+  monitor_sim::Object wall = Box("wall", 4.5, 2.5, 0.2);
+  wall.depth_m = 5.0;  // the whole room width
+  s.sim.obstacles.push_back(wall);
+  s.follower.detour_timeout_s = 5.0;
+  const SimRoundResult r = RunSimRound(s.scenario, s.route, s.follower, s.safety, s.sim);
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.contacts, 0);
+  EXPECT_NE(r.message.find("blocked"), std::string::npos) << r.message;
+}
+
+TEST(RouteFollowerTest, EmptyRouteFails) {
+  InventoryRoute route;
+  monitor_map::OccupancyGrid grid(10, 10, 0.1, 0, 0, 0);
+  RouteFollower f(route, RouteFollowerOptions(), grid);
+  f.Start();
+  EXPECT_EQ(f.feedback().state, RouteState::kFailed);
+  EXPECT_EQ(f.Update(0.0, {}, {}, {}).v_m_s, 0.0);
+}
+
+TEST(RouteFollowerTest, ValidateNamesNestedKeys) {
+  RouteFollowerOptions o;
+  EXPECT_EQ(o.Validate(), "");
+  o.controller.lookahead_m = -1;
+  EXPECT_NE(o.Validate().find("controller.lookahead_m"), std::string::npos);
+  o = RouteFollowerOptions();
+  o.costmap.inflation_radius_m = 0.3;
+  EXPECT_NE(o.Validate().find("costmap.inflation_radius_m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace monitor_nav
