@@ -83,3 +83,19 @@ lidar:
   range_noise_m: 0.01             # std at 0 m [m]
   range_noise_per_m: 0.002        # additional std per metre [m]
   dropout_probability: 0.01       # beams with no return
+rgbd:                             # D435 colour + aligned depth (sim_export --rgbd, the node)
+  rate_hz: 15.0                   # [Hz]
+  width: 640                      # [px]
+  height: 480                     # [px]
+  fx: 615.0                       # [px]
+  fy: 615.0                       # [px]
+  cx: 319.5                       # [px]
+  cy: 239.5                       # [px]
+  depth_min_m: 0.28               # closer: invalid [m]
+  depth_max_m: 6.0                # farther: invalid [m]
+  depth_noise_per_m2: 0.004       # depth noise std = this * z^2 [1/m]
+  hole_probability: 0.01          # random invalid pixels
+  edge_hole_jump_m: 0.1           # invalid at depth jumps larger than this [m]
+  colour_noise: 2.0               # colour noise std [grey levels]
+  texture_px_per_m: 256.0         # world texture resolution [px/m]
+  depth_scale: 5000.0             # depth PNG units per metre

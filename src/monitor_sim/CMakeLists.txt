@@ -23,10 +23,24 @@ add_library(monitor_sim
 target_include_directories(monitor_sim PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(monitor_sim PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen yaml-cpp)
 
+# RGB-D rendering (MRPT's offscreen renderer + OpenCV) in its own library, so that the rest of
+# the core stays light; sim_export --rgbd needs it.
+find_package(mrpt-opengl QUIET)
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
 add_executable(sim_export src/sim_export_main.cc)
 target_link_libraries(sim_export monitor_sim)
+if(mrpt-opengl_FOUND AND OpenCV_FOUND)
+  add_library(monitor_sim_rgbd src/rgbd_renderer.cc)
+  target_link_libraries(monitor_sim_rgbd PUBLIC monitor_sim mrpt::opengl ${OpenCV_LIBS})
+  target_include_directories(monitor_sim_rgbd PUBLIC ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(sim_export monitor_sim_rgbd)
+  target_compile_definitions(sim_export PRIVATE MONITOR_SIM_HAVE_RGBD=1)
+  set(MONITOR_SIM_RGBD_TARGET monitor_sim_rgbd)
+else()
+  message(WARNING "monitor_sim: MRPT opengl or OpenCV missing: sim_export --rgbd disabled")
+endif()
 
-install(TARGETS monitor_sim sim_export
+install(TARGETS monitor_sim ${MONITOR_SIM_RGBD_TARGET} sim_export
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -43,4 +57,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(monitor_sim_test monitor_sim)
   target_compile_definitions(monitor_sim_test PRIVATE
     MONITOR_PARAMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../params")
+  if(TARGET monitor_sim_rgbd)
+    monitor_add_gtest(monitor_sim_rgbd_test test/rgbd_test.cc)
+    target_link_libraries(monitor_sim_rgbd_test monitor_sim_rgbd)
+    target_compile_definitions(monitor_sim_rgbd_test PRIVATE
+      MONITOR_PARAMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../params")
+  endif()
 endif()

@@ -13,5 +13,7 @@
   <depend>monitor_common</depend>
   <build_depend>eigen</build_depend>
   <build_depend>yaml-cpp</build_depend>
+  <build_depend>libmrpt-opengl-dev</build_depend>
+  <build_depend>libopencv-dev</build_depend>
   <test_depend>gtest</test_depend>
 </package>

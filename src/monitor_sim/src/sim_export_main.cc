@@ -16,12 +16,18 @@
 #include "monitor_common/trajectory.h"
 #include "monitor_sim/simulator.h"
 
+#ifdef MONITOR_SIM_HAVE_RGBD
+#include <opencv2/imgcodecs.hpp>
+
+#include "monitor_sim/rgbd_renderer.h"
+#endif
+
 namespace {
 
 const char* kUsage =
     "usage: sim_export --scenario S.yaml --out DIR [--seed N] [--rounds K] "
     "[--antennas fixed|rotating] [--duration S] [--params sim.yaml] [--robot robot.yaml] "
-    "[--trajectory EST.txt]";
+    "[--trajectory EST.txt] [--rgbd]";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -75,7 +81,44 @@ class ExportSink : public monitor_sim::SimSink {
                   sim_->ArmAngle(monitor_common::ArmId::kLower, t));
     arms_ += buf;
     gt_trajectory_.Add(t, monitor_common::PlanarPose(s.x_m, s.y_m, s.yaw_rad));
+    if (rgbd_) {
+      AppendTum(&camera_gt_, t,
+                monitor_common::PlanarPose(s.x_m, s.y_m, s.yaw_rad) * T_base_optical_);
+#ifdef MONITOR_SIM_HAVE_RGBD
+      if (t >= next_frame_s_ - 1e-9) {
+        RenderFrame(t);
+        while (next_frame_s_ <= t + 1e-9) next_frame_s_ += frame_dt_s_;
+      }
+#endif
+    }
   }
+#ifdef MONITOR_SIM_HAVE_RGBD
+  void RenderFrame(double t) {
+    const Eigen::Isometry3d T = sim_->T_world_base(t) * T_base_optical_;
+    cv::Mat bgr, depth_m, depth_u16;
+    renderer_->Render(T, &bgr, &depth_m);
+    depth_m.convertTo(depth_u16, CV_16U, renderer_->options().depth_scale);
+    char name[64];
+    std::snprintf(name, sizeof(name), "%.6f.png", t);
+    std::vector<uchar> buf;
+    cv::imencode(".png", bgr, buf);
+    monitor_common::WriteFileAtomically(rgbd_dir_ + "/rgb/" + name,
+                                        std::string(buf.begin(), buf.end()));
+    cv::imencode(".png", depth_u16, buf);
+    monitor_common::WriteFileAtomically(rgbd_dir_ + "/depth/" + name,
+                                        std::string(buf.begin(), buf.end()));
+    rgb_txt_ += Fmt("%.6f", t) + " rgb/" + name + "\n";
+    depth_txt_ += Fmt("%.6f", t) + " depth/" + name + "\n";
+    ++frames_;
+  }
+  std::unique_ptr<monitor_sim::RgbdRenderer> renderer_;
+#endif
+  bool rgbd_ = false;
+  std::string rgbd_dir_, rgb_txt_, depth_txt_, camera_gt_, camera_prior_;
+  Eigen::Isometry3d T_base_optical_ = Eigen::Isometry3d::Identity();
+  double next_frame_s_ = 0.0, frame_dt_s_ = 1.0;
+  int frames_ = 0;
+
   void OnReads(const std::vector<monitor_sim::RfRead>& reads) override {
     for (const auto& r : reads) {
       char buf[256];
@@ -87,7 +130,10 @@ class ExportSink : public monitor_sim::SimSink {
       ++n_reads_;
     }
   }
-  void OnT265(const monitor_sim::OdomEstimate& e) override { AppendTum(&t265_, e.t_s, e.Pose()); }
+  void OnT265(const monitor_sim::OdomEstimate& e) override {
+    AppendTum(&t265_, e.t_s, e.Pose());
+    if (rgbd_) AppendTum(&camera_prior_, e.t_s, e.Pose() * T_base_optical_);
+  }
   void OnWheelOdom(const monitor_sim::OdomEstimate& e) override {
     AppendTum(&wheel_, e.t_s, e.Pose());
   }
@@ -117,6 +163,10 @@ int Run(int argc, char** argv) {
                                        "--params",   "--robot",    "--trajectory"};
   for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
+    if (key == "--rgbd") {
+      args[key] = "1";
+      continue;
+    }
     if (key == "-h" || key == "--help") {
       std::cout << kUsage << "\n";
       std::exit(0);
@@ -169,6 +219,23 @@ int Run(int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   monitor_sim::Simulator sim(scenario, options, geometry, seed, antennas, rounds);
   ExportSink sink(&sim);
+  if (args.count("--rgbd")) {
+#ifdef MONITOR_SIM_HAVE_RGBD
+    sink.rgbd_ = true;
+    sink.rgbd_dir_ = out + "/rgbd";
+    std::filesystem::create_directories(sink.rgbd_dir_ + "/rgb");
+    std::filesystem::create_directories(sink.rgbd_dir_ + "/depth");
+    sink.T_base_optical_ = monitor_sim::T_base_color_optical(geometry);
+    sink.frame_dt_s_ = 1.0 / options.rgbd.rate_hz;
+    sink.renderer_ = std::make_unique<monitor_sim::RgbdRenderer>(scenario, options.rgbd, seed);
+    sink.rgb_txt_ = "# colour images (simulated D435)\n# timestamp filename\n";
+    sink.depth_txt_ = "# depth images aligned to colour, 16-bit PNG\n# timestamp filename\n";
+    sink.camera_gt_ = "# ground truth: colour optical frame in the world\n";
+    sink.camera_prior_ = "# T265 prior: colour optical frame in the T265 odometry frame\n";
+#else
+    throw std::runtime_error("--rgbd: built without MRPT opengl / OpenCV");
+#endif
+  }
   while (!sim.finished() && sim.time_s() < duration) sim.Step(&sink);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -190,6 +257,18 @@ int Run(int argc, char** argv) {
   WriteFileAtomically(out + "/scans.csv", sink.scans_);
   WriteFileAtomically(out + "/arm_angles.csv", sink.arms_);
   sim.world().WriteOccupancyMap(out + "/map.yaml", options.map_resolution_m);
+  if (sink.rgbd_) {
+    const auto& k = options.rgbd;
+    WriteFileAtomically(out + "/rgbd/rgb.txt", sink.rgb_txt_);
+    WriteFileAtomically(out + "/rgbd/depth.txt", sink.depth_txt_);
+    WriteFileAtomically(out + "/rgbd/groundtruth.txt", sink.camera_gt_);
+    WriteFileAtomically(out + "/rgbd/t265_prior.txt", sink.camera_prior_);
+    WriteFileAtomically(out + "/rgbd/camera.yaml",
+                        "fx: " + Fmt("%g", k.fx) + "\nfy: " + Fmt("%g", k.fy) +
+                            "\ncx: " + Fmt("%g", k.cx) + "\ncy: " + Fmt("%g", k.cy) + "\nwidth: " +
+                            std::to_string(k.width) + "\nheight: " + std::to_string(k.height) +
+                            "\ndepth_scale: " + Fmt("%g", k.depth_scale) + "\n");
+  }
   if (estimate.empty()) {
     WriteFileAtomically(out + "/antenna_poses.csv", sink.poses_);
   } else {
@@ -211,10 +290,10 @@ int Run(int argc, char** argv) {
   const size_t seen = sink.reads_per_tag_.size();
   std::printf(
       "sim_export: %s, %s antennas, %.1f s simulated in %.1f s; %lld reads (%.1f/s), %zu/%zu tags "
-      "detected (%.1f %%), %.1f reads/tag -> %s\n",
+      "detected (%.1f %%), %.1f reads/tag, %d RGB-D frames -> %s\n",
       scenario.name.c_str(), sim.antennas().c_str(), t, wall_s, sink.n_reads_, sink.n_reads_ / t,
       seen, scenario.tags.size(), 100.0 * seen / scenario.tags.size(),
-      seen ? static_cast<double>(sink.n_reads_) / seen : 0.0, out.c_str());
+      seen ? static_cast<double>(sink.n_reads_) / seen : 0.0, sink.frames_, out.c_str());
   return 0;
 }
 

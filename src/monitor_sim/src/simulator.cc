@@ -24,6 +24,7 @@ std::string SimOptions::Validate() const {
       .Nested("t265", t265.Validate())
       .Nested("wheel_odom", wheel_odom.Validate())
       .Nested("lidar", lidar.Validate())
+      .Nested("rgbd", rgbd.Validate())
       .error();
 }
 

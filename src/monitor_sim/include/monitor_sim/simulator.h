@@ -13,6 +13,7 @@
 #include "monitor_common/robot_geometry.h"
 #include "monitor_sim/motion.h"
 #include "monitor_sim/rf_model.h"
+#include "monitor_sim/rgbd_options.h"
 #include "monitor_sim/scenario.h"
 #include "monitor_sim/sensors.h"
 #include "monitor_sim/world.h"
@@ -33,6 +34,7 @@ struct SimOptions {
   T265Options t265;
   WheelOdomOptions wheel_odom;
   LidarOptions lidar;
+  RgbdOptions rgbd;
 
   template <class V>
   void Visit(V& v) {
@@ -49,6 +51,7 @@ struct SimOptions {
     v("t265", t265);
     v("wheel_odom", wheel_odom);
     v("lidar", lidar);
+    v("rgbd", rgbd);
   }
   std::string Validate() const;
 };
