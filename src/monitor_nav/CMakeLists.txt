@@ -44,6 +44,7 @@ if(CATKIN_ENABLE_TESTING)
     test/path_follower_test.cc
     test/route_test.cc
     test/route_follower_test.cc
+    test/navigator_test.cc
     test/params_files_test.cc
   )
   target_link_libraries(monitor_nav_test monitor_nav_sim)

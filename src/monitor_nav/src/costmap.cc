@@ -66,27 +66,45 @@ void Costmap::ClearDynamicObstacles() { obstacle_ = static_obstacle_; }
 
 void Costmap::UpdateFromScan(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& ends,
                              const std::vector<bool>& hit) {
-  const double res = grid_.resolution_m;
+  const int w = grid_.width, h = grid_.height;
+  if (!origin.allFinite()) return;
+  const Eigen::Vector2d g0 = grid_.WorldToGrid(origin);
   for (size_t k = 0; k < ends.size(); ++k) {
     const Eigen::Vector2d& end = ends[k];
     if (!end.allFinite()) continue;
-    Eigen::Vector2d d = end - origin;
-    const double range = d.norm();
+    const double range = (end - origin).norm();
     if (range < 1e-9) continue;
-    const double clear_to = std::min(range, options_.raytrace_range_m);
-    // Clear along the ray up to (not including) the endpoint cell.
-    const int steps = static_cast<int>(clear_to / (0.5 * res));
-    int hit_cx = -1, hit_cy = -1;
     const bool marks = k < hit.size() && hit[k] && range <= options_.obstacle_range_m;
+    int hit_cx = -1, hit_cy = -1;
     // WorldToCell writes the cell even when it is off the grid: keep -1 then.
     if (marks && !grid_.WorldToCell(end, &hit_cx, &hit_cy)) hit_cx = hit_cy = -1;
-    for (int i = 0; i < steps; ++i) {
-      const Eigen::Vector2d p = origin + d * ((i * 0.5 * res) / range);
-      int cx, cy;
-      if (!grid_.WorldToCell(p, &cx, &cy)) break;
+    // Clear the cells the ray crosses (grid traversal, Amanatides & Woo) up to the raytrace range,
+    // stopping before the end cell.
+    const double clear_to = std::min(range, options_.raytrace_range_m);
+    const Eigen::Vector2d g1 = g0 + (grid_.WorldToGrid(end) - g0) * (clear_to / range);
+    const Eigen::Vector2d dir = g1 - g0;
+    int cx = static_cast<int>(std::floor(g0.x())), cy = static_cast<int>(std::floor(g0.y()));
+    const int ex = static_cast<int>(std::floor(g1.x())), ey = static_cast<int>(std::floor(g1.y()));
+    const int sx = dir.x() > 0 ? 1 : -1, sy = dir.y() > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double tdx = dir.x() != 0.0 ? std::fabs(1.0 / dir.x()) : inf;
+    const double tdy = dir.y() != 0.0 ? std::fabs(1.0 / dir.y()) : inf;
+    double tx = dir.x() != 0.0 ? ((sx > 0 ? cx + 1 - g0.x() : g0.x() - cx) * tdx) : inf;
+    double ty = dir.y() != 0.0 ? ((sy > 0 ? cy + 1 - g0.y() : g0.y() - cy) * tdy) : inf;
+    const int max_steps = std::abs(ex - cx) + std::abs(ey - cy) + 1;
+    for (int i = 0; i < max_steps; ++i) {
+      if (cx < 0 || cy < 0 || cx >= w || cy >= h) break;
       if (cx == hit_cx && cy == hit_cy) break;
       const size_t idx = Index(cx, cy);
       if (!static_obstacle_[idx]) obstacle_[idx] = 0;
+      if (cx == ex && cy == ey) break;
+      if (tx < ty) {
+        tx += tdx;
+        cx += sx;
+      } else {
+        ty += tdy;
+        cy += sy;
+      }
     }
     if (marks && hit_cx >= 0) obstacle_[Index(hit_cx, hit_cy)] = 1;
   }

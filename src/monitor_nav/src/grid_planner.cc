@@ -41,13 +41,6 @@ PlanResult GridPlanner::Plan(const Costmap& costmap, const Eigen::Vector2d& star
     return result;
   }
   auto traversable = [&](int x, int y) { return costmap.Cost(x, y) < Costmap::kInscribed; };
-  // From an inscribed cell the search may step onto any non-lethal cell (escape from the
-  // inflation zone the robot is already in).
-  auto can_enter = [&](int from_x, int from_y, int x, int y) {
-    const uint8_t c = costmap.Cost(x, y);
-    if (c < Costmap::kInscribed) return true;
-    return c == Costmap::kInscribed && costmap.Cost(from_x, from_y) == Costmap::kInscribed;
-  };
   if (costmap.Cost(sx, sy) >= Costmap::kLethal) {
     result.status = PlanStatus::kStartInObstacle;
     return result;
@@ -80,22 +73,30 @@ PlanResult GridPlanner::Plan(const Costmap& costmap, const Eigen::Vector2d& star
   std::vector<int> parent(n, -1);
   std::vector<uint8_t> closed(n, 0);
   auto index = [w](int x, int y) { return static_cast<int>(y * w + x); };
+  // Octile distance, times 1 + 1e-4 to break the ties between the many equal-f cells of open
+  // areas (fewer expansions; the path stays within 0.01 % of the optimum).
   auto heuristic = [&](int x, int y) {
     const int dx = std::abs(x - gx), dy = std::abs(y - gy);
-    return static_cast<float>(std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy));
+    return static_cast<float>((std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy)) * 1.0001);
   };
   using Entry = std::pair<float, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::vector<Entry> heap_storage;
+  heap_storage.reserve(1 << 16);
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open(
+      std::greater<Entry>(), std::move(heap_storage));
   const int start_index = index(sx, sy), goal_index = index(gx, gy);
   g[start_index] = 0.0f;
   open.push({heuristic(sx, sy), start_index});
+  // Straight neighbours first (0..3), then the diagonals (4..7), each diagonal between the two
+  // straight ones it must not cut: kSide[k - 4].
   const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const int kSide[4][2] = {{0, 2}, {0, 3}, {1, 2}, {1, 3}};
   const float kLen[8] = {1, 1, 1, 1, float(M_SQRT2), float(M_SQRT2), float(M_SQRT2), float(M_SQRT2)};
   const float weight = static_cast<float>(options_.cost_weight / 252.0);
   bool found = false;
   while (!open.empty()) {
-    const int cur = open.top().second;
+    const auto [f, cur] = open.top();
     open.pop();
     if (closed[cur]) continue;
     closed[cur] = 1;
@@ -105,17 +106,26 @@ PlanResult GridPlanner::Plan(const Costmap& costmap, const Eigen::Vector2d& star
       break;
     }
     const int cx = cur % w, cy = cur / w;
+    const bool cur_inscribed = costmap.Cost(cx, cy) == Costmap::kInscribed;
+    bool enter[8];
+    uint8_t cost[8];
     for (int k = 0; k < 8; ++k) {
       const int nx = cx + kDx[k], ny = cy + kDy[k];
+      enter[k] = false;
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      const int ni = index(nx, ny);
-      if (closed[ni] || !can_enter(cx, cy, nx, ny)) continue;
+      cost[k] = costmap.Cost(nx, ny);
+      // From an inscribed cell the search may step onto inscribed cells (escape), never else.
+      enter[k] = cost[k] < Costmap::kInscribed || (cost[k] == Costmap::kInscribed && cur_inscribed);
       // No corner cutting past a cell that may not be entered.
-      if (k >= 4 && (!can_enter(cx, cy, cx + kDx[k], cy) || !can_enter(cx, cy, cx, cy + kDy[k]))) {
-        continue;
-      }
+      if (k >= 4 && enter[k]) enter[k] = enter[kSide[k - 4][0]] && enter[kSide[k - 4][1]];
+    }
+    for (int k = 0; k < 8; ++k) {
+      if (!enter[k]) continue;
+      const int nx = cx + kDx[k], ny = cy + kDy[k];
+      const int ni = index(nx, ny);
+      if (closed[ni]) continue;
       const float step =
-          kLen[k] * (1.0f + weight * std::min<int>(costmap.Cost(nx, ny), Costmap::kInscribed - 1));
+          kLen[k] * (1.0f + weight * std::min<int>(cost[k], Costmap::kInscribed - 1));
       const float cand = g[cur] + step;
       if (cand < g[ni]) {
         g[ni] = cand;

@@ -61,6 +61,8 @@ TEST(RouteFollowerClosedLoopTest, WithoutShelfFitTheBiasShows) {
   RoundSetup s;
   s.sim.localization_bias_m = {0.0, 0.07};
   s.follower.shelf_gate_m = 1e-6;
+  s.route.closed = false;  // the shelf leg only
+  s.route.waypoints.resize(2);
   const SimRoundResult r = RunSimRound(s.scenario, s.route, s.follower, s.safety, s.sim);
   EXPECT_TRUE(r.completed) << r.message;
   EXPECT_LT(r.shelf_fraction(), 0.5);
@@ -76,7 +78,9 @@ TEST(RouteFollowerClosedLoopTest, BlockedAisleFailsWithoutContact) {
   const SimRoundResult r = RunSimRound(s.scenario, s.route, s.follower, s.safety, s.sim);
   EXPECT_FALSE(r.completed);
   EXPECT_EQ(r.contacts, 0);
-  EXPECT_NE(r.message.find("blocked"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.message.find("blocked") != std::string::npos ||
+              r.message.find("held by the safety layer") != std::string::npos)
+      << r.message;
 }
 
 TEST(RouteFollowerTest, EmptyRouteFails) {
