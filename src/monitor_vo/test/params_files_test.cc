@@ -38,7 +38,7 @@ TEST(ParamsFilesTest, RgbdOdometryYaml) {
 }
 
 TEST(ParamsFilesTest, OdometryFusionYaml) {
-  ExpectFileListsEveryKey<OdometryFusionOptions>("odometry_fusion.yaml");
+  ExpectFileListsEveryKey<OdometryFusionOptions>("odometry_fusion.yaml", "fusion");
 }
 
 TEST(ParamsFilesTest, ShippedValuesAreTheDefaults) {
@@ -48,7 +48,7 @@ TEST(ParamsFilesTest, ShippedValuesAreTheDefaults) {
             monitor_common::OptionsToYaml(RgbdOdometryOptions()));
   EXPECT_EQ(
       monitor_common::OptionsToYaml(monitor_common::OptionsFromYamlFile<OdometryFusionOptions>(
-          dir + "/odometry_fusion.yaml")),
+          dir + "/odometry_fusion.yaml", "fusion")),
       monitor_common::OptionsToYaml(OdometryFusionOptions()));
 }
 
