@@ -62,6 +62,29 @@ TEST(PoseGraphOptimizeToolTest, OptimizesAndWritesG2o) {
   EXPECT_LT(Chi2(g), 1e-6);
 }
 
+TEST(PoseGraphOptimizeToolTest, Se3GraphWithPlanarOption) {
+  const std::string info = " 100 0 0 0 0 0 100 0 0 0 0 100 0 0 0 1000 0 0 1000 0 1000\n";
+  const std::string in = Write("tri3.g2o",
+                               "VERTEX_SE3:QUAT 0 0 0 0.2 0 0 0 1\n"
+                               "VERTEX_SE3:QUAT 1 1.1 0.1 0.2 0 0 0 1\n"
+                               "VERTEX_SE3:QUAT 2 0.9 1.2 0.2 0 0 0.7071068 0.7071068\n"
+                               "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 1" +
+                                   info + "EDGE_SE3:QUAT 1 2 0 1 0 0 0 0.7071068 0.7071068" + info +
+                                   "EDGE_SE3:QUAT 0 2 1 1 0 0 0 0.7071068 0.7071068" + info);
+  const std::string out = testing::TempDir() + "/tri3_out.g2o";
+  const std::string params = Write("planar.yaml", "planar: true\n");
+  const ToolRun r =
+      RunTool("pose_graph_optimize", "--in " + in + " --out " + out + " --params " + params);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("SE3 graph, 3 nodes, 3 edges"), std::string::npos) << r.out;
+  const PoseGraph g = ReadPoseGraph(out);
+  ASSERT_TRUE(g.is_3d);
+  EXPECT_NEAR(g.g3.nodes.at(1).t.x(), 1.0, 1e-4);
+  EXPECT_NEAR(g.g3.nodes.at(2).t.y(), 1.0, 1e-4);
+  EXPECT_DOUBLE_EQ(g.g3.nodes.at(2).t.z(), 0.2);  // planar: z kept
+  EXPECT_LT(Chi2(g), 1e-6);
+}
+
 TEST(PoseGraphOptimizeToolTest, ErrorsAndUsage) {
   const std::string bad = Write("bad.g2o", "VERTEX_SE2 0 0 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0\n");
   const std::string out = testing::TempDir() + "/never.g2o";
