@@ -5,9 +5,18 @@ find_package(catkin REQUIRED COMPONENTS monitor_common)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 
+# RGB-D rendering (MRPT's offscreen renderer + OpenCV) in its own library, so that the rest of
+# the core stays light; sim_export --rgbd and the node's camera need it.
+find_package(mrpt-opengl QUIET)
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+set(MONITOR_SIM_LIBRARIES monitor_sim)
+if(mrpt-opengl_FOUND AND OpenCV_FOUND)
+  list(APPEND MONITOR_SIM_LIBRARIES monitor_sim_rgbd)
+endif()
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES monitor_sim
+  LIBRARIES ${MONITOR_SIM_LIBRARIES}
   CATKIN_DEPENDS monitor_common
   DEPENDS EIGEN3 YAML_CPP
 )
@@ -23,10 +32,6 @@ add_library(monitor_sim
 target_include_directories(monitor_sim PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(monitor_sim PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen yaml-cpp)
 
-# RGB-D rendering (MRPT's offscreen renderer + OpenCV) in its own library, so that the rest of
-# the core stays light; sim_export --rgbd needs it.
-find_package(mrpt-opengl QUIET)
-find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
 add_executable(sim_export src/sim_export_main.cc)
 target_link_libraries(sim_export monitor_sim)
 if(mrpt-opengl_FOUND AND OpenCV_FOUND)

@@ -7,14 +7,15 @@ catkin_package(
   LIBRARIES monitor_sim_ros
   CATKIN_DEPENDS monitor_common monitor_ros_common monitor_sim monitor_msgs roscpp rosgraph_msgs
     sensor_msgs nav_msgs geometry_msgs tf2_ros)
-include_directories(include ${catkin_INCLUDE_DIRS})
+find_package(OpenCV REQUIRED COMPONENTS core)
+include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 add_library(monitor_sim_ros src/msg_conversion.cc)
 target_link_libraries(monitor_sim_ros ${catkin_LIBRARIES})
 add_dependencies(monitor_sim_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(simulator_node src/simulator_node.cc)
-target_link_libraries(simulator_node monitor_sim_ros ${catkin_LIBRARIES})
+target_link_libraries(simulator_node monitor_sim_ros ${catkin_LIBRARIES} ${OpenCV_LIBS})
 
 install(TARGETS monitor_sim_ros simulator_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -20,6 +20,7 @@
   <depend>nav_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>tf2_ros</depend>
+  <build_depend>libopencv-dev</build_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -5,7 +5,9 @@
 //   /wheel/odom (odom -> base_link), /t265/odom/sample (t265_odom -> base_link, covariance grows
 //   in low-confidence episodes), /joint_states (arm_upper_joint, arm_lower_joint),
 //   /ground_truth/odom and tf ground_truth/map -> ground_truth/base_link (a separate tree the stack
-//   never uses). Drive mode (sim.mode = drive) follows /cmd_vel.
+//   never uses), /camera/color/image_raw (bgr8), /camera/aligned_depth_to_color/image_raw (16UC1,
+//   mm) and /camera/color/camera_info (camera_color_optical_frame) when publish_rgbd. Drive mode
+//   (sim.mode = drive) follows /cmd_vel.
 #include <chrono>
 #include <thread>
 
@@ -14,11 +16,14 @@
 #include <monitor_msgs/RfidReadArray.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "monitor_common/robot_geometry.h"
 #include "monitor_ros_common/ros_params.h"
+#include "monitor_sim/rgbd_renderer.h"
 #include "monitor_sim_ros/msg_conversion.h"
 #include "monitor_sim_ros/sim_node_options.h"
 
@@ -27,7 +32,8 @@ namespace {
 
 class RosSink : public monitor_sim::SimSink {
  public:
-  RosSink(ros::NodeHandle& nh, const SimNodeOptions& options, const monitor_sim::Simulator* sim)
+  RosSink(ros::NodeHandle& nh, const SimNodeOptions& options, const monitor_sim::Simulator* sim,
+          unsigned seed)
       : options_(options), sim_(sim) {
     reads_pub_ = nh.advertise<monitor_msgs::RfidReadArray>("rfid/reads", 50);
     scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 20);
@@ -35,6 +41,52 @@ class RosSink : public monitor_sim::SimSink {
     t265_pub_ = nh.advertise<nav_msgs::Odometry>("t265/odom/sample", 400);
     joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 100);
     gt_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 100);
+    if (options.publish_rgbd) {
+      renderer_ =
+          std::make_unique<monitor_sim::RgbdRenderer>(sim->scenario(), options.sim.rgbd, seed);
+      T_base_optical_ = monitor_sim::T_base_color_optical(sim->geometry());
+      color_pub_ = nh.advertise<sensor_msgs::Image>("camera/color/image_raw", 5);
+      depth_pub_ = nh.advertise<sensor_msgs::Image>("camera/aligned_depth_to_color/image_raw", 5);
+      info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/color/camera_info", 5);
+    }
+  }
+
+  void PublishRgbd(double t) {
+    cv::Mat bgr, depth_m;
+    renderer_->Render(sim_->T_world_base(t) * T_base_optical_, &bgr, &depth_m);
+    const auto& k = options_.sim.rgbd;
+    sensor_msgs::Image color;
+    color.header.stamp = ToRosTime(options_.clock_start_s, t);
+    color.header.frame_id = "camera_color_optical_frame";
+    color.width = bgr.cols;
+    color.height = bgr.rows;
+    color.encoding = "bgr8";
+    color.step = bgr.cols * 3;
+    color.data.assign(bgr.data, bgr.data + bgr.total() * 3);
+    sensor_msgs::Image depth;
+    depth.header = color.header;
+    depth.width = depth_m.cols;
+    depth.height = depth_m.rows;
+    depth.encoding = "16UC1";  // millimetres, as realsense-ros
+    depth.step = depth_m.cols * 2;
+    depth.data.resize(depth.step * depth.height);
+    auto* out = reinterpret_cast<uint16_t*>(depth.data.data());
+    for (int i = 0; i < depth_m.rows * depth_m.cols; ++i) {
+      out[i] =
+          static_cast<uint16_t>(std::lround(std::min(65.535f, depth_m.ptr<float>()[i]) * 1000.0f));
+    }
+    sensor_msgs::CameraInfo info;
+    info.header = color.header;
+    info.width = k.width;
+    info.height = k.height;
+    info.distortion_model = "plumb_bob";
+    info.D = {0.0, 0.0, 0.0, 0.0, 0.0};
+    info.K = {k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0};
+    info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+    info.P = {k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+    color_pub_.publish(color);
+    depth_pub_.publish(depth);
+    info_pub_.publish(info);
   }
 
   void OnGroundTruth(const monitor_sim::BaseState& s) override {
@@ -65,6 +117,10 @@ class RosSink : public monitor_sim::SimSink {
       batch_.reads.clear();
     }
     while (next_batch_s_ <= s.t_s) next_batch_s_ += options_.reads_batch_s;
+    if (renderer_ && s.t_s >= next_frame_s_ - 1e-9) {
+      PublishRgbd(s.t_s);
+      while (next_frame_s_ <= s.t_s + 1e-9) next_frame_s_ += 1.0 / options_.sim.rgbd.rate_hz;
+    }
   }
   void OnReads(const std::vector<monitor_sim::RfRead>& reads) override {
     for (const auto& r : reads) batch_.reads.push_back(ToRfidRead(r, options_.clock_start_s));
@@ -89,6 +145,10 @@ class RosSink : public monitor_sim::SimSink {
   tf2_ros::TransformBroadcaster tf_;
   monitor_msgs::RfidReadArray batch_;
   double next_batch_s_ = 0.0;
+  std::unique_ptr<monitor_sim::RgbdRenderer> renderer_;
+  Eigen::Isometry3d T_base_optical_ = Eigen::Isometry3d::Identity();
+  ros::Publisher color_pub_, depth_pub_, info_pub_;
+  double next_frame_s_ = 0.0;
 };
 
 int Run() {
@@ -97,13 +157,14 @@ int Run() {
   if (!monitor_ros_common::LoadOptionsOrShutdown(pnh, "simulator_node", &options)) return 1;
   monitor_common::RobotGeometryOptions geometry;
   std::unique_ptr<monitor_sim::Simulator> sim;
+  unsigned seed = 0;
   try {
     if (!options.robot_params.empty()) {
       geometry = monitor_common::OptionsFromYamlFile<monitor_common::RobotGeometryOptions>(
           options.robot_params);
     }
     const monitor_sim::Scenario scenario = monitor_sim::LoadScenario(options.scenario);
-    const unsigned seed = options.seed >= 0 ? static_cast<unsigned>(options.seed) : scenario.seed;
+    seed = options.seed >= 0 ? static_cast<unsigned>(options.seed) : scenario.seed;
     sim = std::make_unique<monitor_sim::Simulator>(scenario, options.sim, geometry, seed,
                                                    options.antennas, options.rounds);
   } catch (const std::exception& e) {
@@ -111,7 +172,14 @@ int Run() {
     return 1;
   }
   ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("clock", 10);
-  RosSink sink(nh, options, sim.get());
+  std::unique_ptr<RosSink> sink_ptr;
+  try {
+    sink_ptr = std::make_unique<RosSink>(nh, options, sim.get(), seed);
+  } catch (const std::exception& e) {
+    ROS_FATAL("simulator_node: %s", e.what());
+    return 1;
+  }
+  RosSink& sink = *sink_ptr;
   ros::Subscriber cmd_sub;
   if (options.sim.mode == "drive") {
     cmd_sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 10,

@@ -7,6 +7,8 @@
 #include <monitor_msgs/RfidReadArray.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
 
@@ -68,6 +70,21 @@ TEST(SimulatorNodeTest, RatesFramesAndGroundTruth) {
           ++reads;
         }
       });
+  int depth_valid = 0, depth_total = 0;
+  auto sub_color = nh.subscribe<sensor_msgs::Image>(
+      "camera/color/image_raw", 100, [&](const sensor_msgs::Image::ConstPtr& m) {
+        streams["color"].Add(m->header.stamp, m->header.frame_id + "/" + m->encoding);
+      });
+  auto sub_depth = nh.subscribe<sensor_msgs::Image>(
+      "camera/aligned_depth_to_color/image_raw", 100, [&](const sensor_msgs::Image::ConstPtr& m) {
+        streams["depth"].Add(m->header.stamp, m->header.frame_id + "/" + m->encoding);
+        const auto* d = reinterpret_cast<const uint16_t*>(m->data.data());
+        for (size_t i = 0; i < m->width * m->height; ++i) depth_valid += d[i] > 0, ++depth_total;
+      });
+  auto sub_info = nh.subscribe<sensor_msgs::CameraInfo>(
+      "camera/color/camera_info", 100, [&](const sensor_msgs::CameraInfo::ConstPtr& m) {
+        streams["info"].Add(m->header.stamp, m->header.frame_id);
+      });
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(4.0);
   while (ros::ok() && ros::WallTime::now() < end) {
     ros::spinOnce();
@@ -85,6 +102,11 @@ TEST(SimulatorNodeTest, RatesFramesAndGroundTruth) {
   EXPECT_EQ(streams["gt"].frame, "ground_truth/map");
   EXPECT_EQ(streams["joints"].frame, "arm_upper_joint");
   EXPECT_GT(reads, 10);
+  EXPECT_NEAR(streams["color"].Rate(), 15.0, 1.5);
+  EXPECT_EQ(streams["color"].frame, "camera_color_optical_frame/bgr8");
+  EXPECT_EQ(streams["depth"].frame, "camera_color_optical_frame/16UC1");
+  EXPECT_EQ(streams["info"].frame, "camera_color_optical_frame");
+  EXPECT_GT(depth_valid, 0.5 * depth_total);
   for (const auto& f : read_frames) EXPECT_EQ(f.rfind("antenna_", 0), 0u) << f;
 
   // Ground truth: the scan at the true pose agrees with the world (noise-free caster).

@@ -21,6 +21,7 @@ struct SimNodeOptions {
   double reads_batch_s = 0.1;     // /rfid/reads batch period [s]
   double t265_sigma_m = 0.01;   // covariance reported with /t265/odom/sample (high confidence) [m]
   double wheel_sigma_m = 0.02;  // covariance reported with /wheel/odom [m]
+  bool publish_rgbd = true;     // render and publish the D435 streams (sim.rgbd)
   monitor_sim::SimOptions sim;
 
   template <class V>
@@ -35,6 +36,7 @@ struct SimNodeOptions {
     v("reads_batch_s", reads_batch_s);
     v("t265_sigma_m", t265_sigma_m);
     v("wheel_sigma_m", wheel_sigma_m);
+    v("publish_rgbd", publish_rgbd);
     v("sim", sim);
   }
   std::string Validate() const {
