@@ -3,8 +3,8 @@
 
 A (query, match) pair is a true loop closure when the ground-truth camera poses (interpolated at
 the colour frame times) are closer than --max-dist metres and their optical axes closer than
---max-angle degrees. A query has a true earlier place when any frame at least --gap frames before
-it is such a pair. Prints the precision/recall of the accepted closures, and the recall at 100 %
+--max-angle degrees. A query has a true earlier place when any frame more than --gap frames before
+it (the detector's recent_exclusion) is such a pair. Prints the precision/recall of the accepted closures, and the recall at 100 %
 precision of the best hypothesis per query thresholded on its score alone.
 """
 import argparse
@@ -47,7 +47,7 @@ def main():
         return np.linalg.norm(pos[i] - pos[j]) < a.max_dist and angle < max_angle
 
     n = len(stamps)
-    positives = sum(any(same_place(i, j) for j in range(0, i - a.gap + 1)) for i in range(n))
+    positives = sum(any(same_place(i, j) for j in range(0, i - a.gap)) for i in range(n))
     tp = fp = 0
     best = {}
     for line in open(a.csv).readlines()[1:]:
@@ -60,7 +60,7 @@ def main():
             else:
                 fp += 1
     print(f"{a.sequence}: {n} frames, {positives} with a true earlier place "
-          f"(>= {a.gap} frames back, < {a.max_dist:g} m, < {a.max_angle:g} deg)")
+          f"(> {a.gap} frames back, < {a.max_dist:g} m, < {a.max_angle:g} deg)")
     print(f"  accepted: {tp} true, {fp} false -> precision {tp / max(1, tp + fp):.3f}, "
           f"recall {tp / max(1, positives):.3f}")
     best_recall, best_t = 0.0, None

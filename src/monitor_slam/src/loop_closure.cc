@@ -282,7 +282,7 @@ KeyframeResult LoopClosureDetector::ProcessFeatures(KeyframeFeatures features) {
   previous_matches_.push_back(matches);
 
   // Short-term memory -> working memory, limit, retrieval around an accepted match.
-  const int entering = q - options_.recent_exclusion + 1;
+  const int entering = q - options_.recent_exclusion;  // searchable from query q + 1 on
   if (entering >= 0) {
     AddToWorkingMemory(entering);
     working_memory_order_.emplace_back(entering, keyframes_[entering].last_used);

@@ -50,7 +50,7 @@ TEST(LoopClosureTest, KnownLoopIsFoundAndVerifiedWithoutFalseAcceptance) {
       EXPECT_GE(r.hypotheses[k - 1].score, r.hypotheses[k].score);  // best first
     }
     for (const auto& h : r.hypotheses) {
-      EXPECT_LE(h.match, static_cast<int>(i) - LoopClosureOptions().recent_exclusion);
+      EXPECT_LT(h.match, static_cast<int>(i) - LoopClosureOptions().recent_exclusion);
       if (!h.accepted) continue;
       EXPECT_GE(h.inliers, LoopClosureOptions().min_inliers);
       if (s.truth[i] >= 0 && std::abs(h.match - s.truth[i]) <= 1) {
@@ -94,6 +94,7 @@ TEST(LoopClosureTest, WorkingMemoryIsBoundedAndRetrievalWorks) {
   LoopClosureOptions o;
   o.working_memory_size = 12;
   o.recent_exclusion = 3;
+  o.retrieval_radius = 4;
   LoopClosureDetector detector(o);
   const CorridorOptions c = Small();
   std::vector<cv::Mat> images;
@@ -103,11 +104,31 @@ TEST(LoopClosureTest, WorkingMemoryIsBoundedAndRetrievalWorks) {
     EXPECT_LE(detector.working_memory_size(), 12u);
   }
   EXPECT_EQ(detector.num_keyframes(), 40u);
-  // Frames 0..20 are in long-term memory: a re-visit of frame 2 is not found...
+  // Keyframes 0..36 left the short-term memory; the 12 most recent of them are searchable.
+  int first_wm = -1;
+  for (int i = 0; i <= 36; ++i) {
+    if (detector.InWorkingMemory(i)) {
+      first_wm = i;
+      break;
+    }
+  }
+  ASSERT_EQ(first_wm, 25);
+  EXPECT_FALSE(detector.InWorkingMemory(24));
+  EXPECT_LT(detector.vocabulary().num_active_words(), detector.vocabulary().num_words());
+  // A re-visit of long-term keyframe 2 is not found (it is not searched)...
   KeyframeResult r = detector.Process(Revisit(images[2], 1, 10.0));
-  for (const auto& h : r.hypotheses) EXPECT_GT(h.match, 20);
-  const size_t active_before = detector.vocabulary().num_active_words();
-  EXPECT_LT(active_before, detector.vocabulary().num_words());  // LTM words left the tables
+  for (const auto& h : r.hypotheses) EXPECT_GE(h.match, 20);
+  // ...re-visiting 26, 27, 28 (working memory) closes a loop and brings 22..24 back...
+  for (int k = 26; k <= 28; ++k) r = detector.Process(Revisit(images[k], 10 + k, 10.0));
+  ASSERT_FALSE(r.hypotheses.empty());
+  EXPECT_TRUE(r.hypotheses[0].accepted);
+  EXPECT_TRUE(detector.InWorkingMemory(23));
+  EXPECT_TRUE(detector.InWorkingMemory(24));
+  // ...so that a re-visit of 23 now finds it.
+  r = detector.Process(Revisit(images[23], 99, 10.0));
+  ASSERT_FALSE(r.hypotheses.empty());
+  EXPECT_EQ(r.hypotheses[0].match, 23);
+  EXPECT_LE(detector.working_memory_size(), 12u);
 }
 
 TEST(LoopClosureTest, PnpVerificationWithDepth) {

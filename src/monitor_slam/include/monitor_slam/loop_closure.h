@@ -129,6 +129,8 @@ class LoopClosureDetector {
 
   size_t num_keyframes() const { return keyframes_.size(); }
   size_t working_memory_size() const { return index_.num_documents(); }
+  // True when keyframe `index` is searchable (false in short- or long-term memory).
+  bool InWorkingMemory(int index) const { return keyframes_.at(index).in_working_memory; }
   const BinaryVocabulary& vocabulary() const { return vocabulary_; }
 
  private:
