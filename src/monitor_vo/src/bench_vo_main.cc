@@ -1,8 +1,8 @@
-// bench_vo [--tum DIR] [--open3d DIR] [--params F.yaml] [--camera cam.yaml]: our RGB-D odometry and
-// OpenCV contrib's cv::rgbd::RgbdOdometry (frame to frame, default parameters) side by side in one
-// process on the same frames, on one thread (cv::setNumThreads(1)). Prints ATE / RPE (TUM
-// definitions) on the TUM sequence, per-pair relative errors on the Open3D frames, and the median
-// time per frame of both with their ratio. Defaults: $MONITOR_DATA/tum_fr1_rpy_first100 and
+// bench_vo [--tum DIR] [--open3d DIR] [--params F.yaml] [--camera cam.yaml] [--sim DIR]: our RGB-D
+// odometry and OpenCV contrib's cv::rgbd::RgbdOdometry (frame to frame, default parameters) side by
+// side in one process on the same frames, on one thread (cv::setNumThreads(1)). Prints ATE / RPE
+// (TUM definitions) on the TUM sequence, per-pair relative errors on the Open3D frames, and the
+// median time per frame of both with their ratio. Defaults: $MONITOR_DATA/tum_fr1_rpy_first100 and
 // $MONITOR_DATA/open3d_rgbd (MONITOR_DATA defaults to ../shared/data).
 #include <algorithm>
 #include <chrono>
@@ -216,12 +216,123 @@ int BenchOpen3d(const std::string& dir) {
   return 0;
 }
 
+// Distance along the positions of a trajectory [m].
+double PathLength(const monitor_common::Trajectory& traj) {
+  double length = 0.0;
+  for (size_t i = 1; i < traj.size(); ++i) {
+    length += (traj.poses()[i].T_world_body.translation() -
+               traj.poses()[i - 1].T_world_body.translation())
+                  .norm();
+  }
+  return length;
+}
+
+// The part of a trajectory within [t0, t1].
+monitor_common::Trajectory Clip(const monitor_common::Trajectory& traj, double t0, double t1) {
+  monitor_common::Trajectory out;
+  for (const auto& p : traj.poses()) {
+    if (p.t_s >= t0 && p.t_s <= t1) out.Add(p.t_s, p.T_world_body);
+  }
+  return out;
+}
+
+// End-point drift: the estimate's motion from its first to its last pose against the ground
+// truth's over the same times, as a fraction of the ground-truth path length.
+double EndDrift(const monitor_common::Trajectory& est, const monitor_common::Trajectory& gt,
+                double* path_m) {
+  Eigen::Isometry3d g0, g1;
+  gt.Interpolate(est.start_time(), &g0);
+  gt.Interpolate(est.end_time(), &g1);
+  const Eigen::Isometry3d d_gt = g0.inverse() * g1;
+  const Eigen::Isometry3d d_est =
+      est.poses().front().T_world_body.inverse() * est.poses().back().T_world_body;
+  *path_m = PathLength(Clip(gt, est.start_time(), est.end_time()));
+  return (d_gt.translation() - d_est.translation()).norm() / *path_m;
+}
+
+void PrintRow(const char* name, const monitor_common::Trajectory& est,
+              const monitor_common::Trajectory& gt, double ms) {
+  const auto ate = monitor_vo::ComputeAte(est, gt);
+  const auto rpe = monitor_vo::ComputeRpe(est, gt);
+  double path = 0.0;
+  const double drift = EndDrift(est, gt, &path);
+  std::printf("  %-28s ATE RMSE %.4f m  RPE(1 s) %.4f m / %.3f deg  end drift %.2f %% of %.2f m",
+              name, ate.rmse_m, rpe.trans_rmse_m, rpe.rot_rmse_deg, 100.0 * drift, path);
+  if (ms > 0) std::printf("  median %.2f ms/frame", ms);
+  std::printf("\n");
+}
+
+// A sim_export --rgbd run: ours (with and without the T265 prior) and OpenCV against the camera
+// ground truth; the simulated T265 and wheels alone against the base ground truth, same span.
+int BenchSim(const std::string& dir) {
+  const std::string rgbd = dir + "/rgbd";
+  const monitor_vo::CameraOptions camera = monitor_vo::LoadCameraYaml(rgbd + "/camera.yaml");
+  const auto pairs =
+      monitor_vo::AssociateRgbd(monitor_vo::ReadTumList(rgbd + "/rgb.txt", rgbd),
+                                monitor_vo::ReadTumList(rgbd + "/depth.txt", rgbd), 0.02);
+  std::vector<Frame> frames;
+  for (const auto& p : pairs) {
+    Frame f;
+    f.t_s = p.t_s;
+    f.bgr = monitor_vo::ReadColourImage(p.rgb_path);
+    cv::cvtColor(f.bgr, f.grey, cv::COLOR_BGR2GRAY);
+    f.depth16 = monitor_vo::ReadDepthImage(p.depth_path);
+    f.depth16.convertTo(f.depth_m, CV_32F, 1.0 / camera.depth_scale);
+    f.depth_m.setTo(std::numeric_limits<float>::quiet_NaN(), f.depth16 == 0);
+    frames.push_back(f);
+  }
+  const auto gt_cam = monitor_common::Trajectory::LoadTum(rgbd + "/groundtruth.txt");
+  const auto prior = monitor_common::Trajectory::LoadTum(rgbd + "/t265_prior.txt");
+  std::vector<double> t_ours, t_prior, t_cv;
+  std::vector<bool> valid, valid_prior;
+  int lost = 0, lost_prior = 0, failures = 0;
+  const auto ours = RunOurs(frames, camera, &t_ours, &valid, &lost);
+  // With the prior: the offline tool's use of it (relative motion between frame times).
+  std::vector<Eigen::Isometry3d> with_prior;
+  {
+    monitor_vo::RgbdOdometry odometry(camera, g_options);
+    Eigen::Isometry3d previous;
+    bool have_previous = false;
+    for (const Frame& f : frames) {
+      Eigen::Isometry3d T, motion;
+      const bool have = prior.Interpolate(f.t_s, &T);
+      if (have && have_previous) motion = previous.inverse() * T;
+      const auto start = Clock::now();
+      const auto r =
+          odometry.Process(f.t_s, f.bgr, f.depth16, have && have_previous ? &motion : nullptr);
+      t_prior.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+      with_prior.push_back(r.T_world_cam);
+      valid_prior.push_back(r.pose_valid());
+      if (!r.pose_valid()) ++lost_prior;
+      previous = T;
+      have_previous = have;
+    }
+  }
+  const auto ref = RunOpenCv(frames, camera, &t_cv, &failures);
+  std::printf("Simulated %s: %zu frames %dx%d, %.1f s\n", dir.c_str(), frames.size(), camera.width,
+              camera.height, frames.back().t_s - frames.front().t_s);
+  PrintRow("ours", ToTrajectory(frames, ours, &valid), gt_cam, Median(t_ours));
+  PrintRow("ours + T265 prior", ToTrajectory(frames, with_prior, &valid_prior), gt_cam,
+           Median(t_prior));
+  PrintRow("cv::rgbd::RgbdOdometry", ToTrajectory(frames, ref, nullptr), gt_cam, Median(t_cv));
+  std::printf("  lost frames: ours %d, ours + prior %d; OpenCV failures %d\n", lost, lost_prior,
+              failures);
+  const auto gt_base = monitor_common::Trajectory::LoadTum(dir + "/groundtruth.txt");
+  const double t0 = frames.front().t_s, t1 = frames.back().t_s;
+  PrintRow("T265 alone (base_link)",
+           Clip(monitor_common::Trajectory::LoadTum(dir + "/t265.txt"), t0, t1), gt_base, 0);
+  PrintRow("wheels alone (base_link)",
+           Clip(monitor_common::Trajectory::LoadTum(dir + "/wheel_odom.txt"), t0, t1), gt_base, 0);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const char* env = std::getenv("MONITOR_DATA");
   const std::string data = env ? env : "../shared/data";
-  std::string tum = data + "/tum_fr1_rpy_first100", open3d = data + "/open3d_rgbd", params, camera;
+  std::string tum = data + "/tum_fr1_rpy_first100", open3d = data + "/open3d_rgbd", params, camera,
+              sim;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     if (key == "--tum") {
@@ -232,9 +343,11 @@ int main(int argc, char** argv) {
       params = argv[i + 1];
     } else if (key == "--camera") {
       camera = argv[i + 1];
+    } else if (key == "--sim") {
+      sim = argv[i + 1];
     } else {
       std::cerr << "bench_vo: unknown argument '" << key << "' (usage: bench_vo [--tum DIR] "
-                << "[--open3d DIR] [--params F.yaml] [--camera cam.yaml])\n";
+                << "[--open3d DIR] [--params F.yaml] [--camera cam.yaml] [--sim DIR])\n";
       return 2;
     }
   }
@@ -244,6 +357,7 @@ int main(int argc, char** argv) {
     if (!params.empty()) {
       g_options = monitor_common::OptionsFromYamlFile<monitor_vo::RgbdOdometryOptions>(params);
     }
+    if (!sim.empty()) return BenchSim(sim);
     BenchTum(tum);
     BenchOpen3d(open3d);
   } catch (const std::exception& e) {
