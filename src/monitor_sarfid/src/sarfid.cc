@@ -74,6 +74,7 @@ std::string SolverOptions::Validate() const {
   return Check()
       .OneOf("method", method, {"sarfid", "hologram"})
       .That(min_reads >= 2, "min_reads", "must be >= 2")
+      .NonNegative("rssi_window_db", rssi_window_db)
       .That(min_positions >= 2, "min_positions", "must be >= 2")
       .NonNegative("min_aperture_m", min_aperture_m)
       .NonNegative("channel_tolerance_hz", channel_tolerance_hz)
@@ -84,6 +85,7 @@ std::string SolverOptions::Validate() const {
       .InRange("beam_half_angle_deg", beam_half_angle_deg, 1.0, 180.0)
       .InRange("beam_margin_deg", beam_margin_deg, 0.0, 180.0)
       .InRange("feasible_fraction", feasible_fraction, 0.0, 1.0)
+      .Positive("feasibility_step_m", feasibility_step_m)
       .Positive("coarse_step_m", coarse_step_m)
       .That(max_coarse_cells >= 1, "max_coarse_cells", "must be >= 1")
       .That(coarse_max_samples >= 4, "coarse_max_samples", "must be >= 4")
@@ -310,7 +312,8 @@ Box FeasibleBox(const MatchingFunction& f, const SolverOptions& options,
                 const std::optional<Box>& volume) {
   Box box;
   const double r = options.max_range_m;
-  if (f.positions().empty()) {
+  const auto& pos = f.positions();
+  if (pos.empty()) {
     box.min = Eigen::Vector3d::Ones();
     box.max = Eigen::Vector3d::Zero();
     return box;
@@ -321,9 +324,18 @@ Box FeasibleBox(const MatchingFunction& f, const SolverOptions& options,
     box.min = Eigen::Vector3d::Constant(-1e300);
     box.max = Eigen::Vector3d::Constant(1e300);
   }
-  for (const auto& p : f.positions()) {
-    box.min = box.min.cwiseMax(p - Eigen::Vector3d::Constant(r));
-    box.max = box.max.cwiseMin(p + Eigen::Vector3d::Constant(r));
+  // A point below q_hi - r on an axis is out of range of every position above q_hi, more than
+  // 1 - feasible_fraction of them; likewise above q_lo + r.
+  const int n = static_cast<int>(pos.size());
+  const int k =
+      std::clamp(static_cast<int>(std::ceil(options.feasible_fraction * n)) - 1, 0, n - 1);
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> c(n);
+    for (int i = 0; i < n; ++i) c[i] = pos[i][a];
+    std::sort(c.begin(), c.end());
+    const double q_hi = c[k], q_lo = c[n - 1 - k];
+    box.min[a] = std::max(box.min[a], std::min(q_hi, q_lo) - r);
+    box.max[a] = std::min(box.max[a], std::max(q_hi, q_lo) + r);
   }
   return box;
 }
@@ -514,12 +526,32 @@ Eigen::Vector3d ExhaustiveGridSearch(const MatchingFunction& f, const SolverOpti
   return best_p;
 }
 
-TagEstimate SolveTag(const std::vector<Observation>& observations, const SolverOptions& options,
+std::vector<Observation> StrongReads(const std::vector<Observation>& observations,
+                                     double rssi_window_db) {
+  if (observations.empty()) return {};
+  // Reference: the 90th percentile, not the maximum, so one constructive-multipath spike does not
+  // set it.
+  std::vector<double> rssi;
+  for (const auto& o : observations) rssi.push_back(o.rssi_dbm);
+  const size_t k = static_cast<size_t>(0.9 * (rssi.size() - 1));
+  std::nth_element(rssi.begin(), rssi.begin() + k, rssi.end());
+  const double max_rssi = rssi[k];
+  std::vector<Observation> strong;
+  strong.reserve(observations.size());
+  for (const auto& o : observations) {
+    if (o.rssi_dbm >= max_rssi - rssi_window_db) strong.push_back(o);
+  }
+  return strong;
+}
+
+TagEstimate SolveTag(const std::vector<Observation>& all_observations, const SolverOptions& options,
                      const std::optional<Box>& volume) {
+  const std::vector<Observation> observations =
+      StrongReads(all_observations, options.rssi_window_db);
   TagEstimate est = Describe(observations);
   if (options.method == "hologram") {
     if (!volume) return Insufficient(est, "hologram needs a volume box");
-    return SolveTagHologram(observations, options, *volume);
+    return SolveTagHologram(all_observations, options, *volume);
   }
   if (est.n_reads < options.min_reads) {
     return Insufficient(est, "too few reads (" + std::to_string(est.n_reads) + ")");
@@ -542,22 +574,51 @@ TagEstimate SolveTag(const std::vector<Observation>& observations, const SolverO
     return f.Evaluate(p);
   };
 
-  // Coarse grid over the feasible cells.
-  double step = options.coarse_step_m;
-  while (CellCount(box, step) > options.max_coarse_cells) step *= 1.1;
-  const Grid grid = MakeGrid(box, step);
+  // Coarse grid over the feasible cells, in two levels: blocks of feasibility_step_m tested for
+  // feasibility, then the feasible blocks cut into cells of about coarse_step_m (enlarged so that
+  // there are at most max_coarse_cells) where the matching function is evaluated.
   struct Cell {
     double value;
     Eigen::Vector3d p;
   };
+  const Grid blocks = MakeGrid(box, std::max(options.feasibility_step_m, options.coarse_step_m));
+  std::vector<Eigen::Vector3d> feasible_blocks;
+  for (int i = 0; i < blocks.n[0]; ++i) {
+    for (int j = 0; j < blocks.n[1]; ++j) {
+      for (int k = 0; k < blocks.n[2]; ++k) {
+        const Eigen::Vector3d p = blocks.Center(i, j, k);
+        if (IsFeasible(f, options, p)) feasible_blocks.push_back(p);
+      }
+    }
+  }
+  if (feasible_blocks.empty()) return Insufficient(est, "no feasible cell");
+  double step = options.coarse_step_m;
+  Eigen::Vector3i sub = Eigen::Vector3i::Ones();
+  for (;;) {
+    double per_block = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      sub[a] = blocks.cell[a] > 0.0
+                   ? std::max(1, static_cast<int>(std::ceil(blocks.cell[a] / step - 1e-9)))
+                   : 1;
+      per_block *= sub[a];
+    }
+    if (per_block * feasible_blocks.size() <= options.max_coarse_cells || per_block <= 1.0) break;
+    step *= 1.1;
+  }
+  Grid grid;  // the cell size of the evaluated level (used by the swarm)
+  grid.box = box;
+  for (int a = 0; a < 3; ++a) grid.cell[a] = blocks.cell[a] / sub[a];
   std::vector<Cell> cells;
-  for (int i = 0; i < grid.n[0]; ++i) {
-    for (int j = 0; j < grid.n[1]; ++j) {
-      for (int k = 0; k < grid.n[2]; ++k) {
-        const Eigen::Vector3d p = grid.Center(i, j, k);
-        if (!IsFeasible(f, options, p)) continue;
-        ++evaluations;
-        cells.push_back({f.Evaluate(p, true), p});
+  for (const Eigen::Vector3d& centre : feasible_blocks) {
+    const Eigen::Vector3d corner = centre - 0.5 * blocks.cell;
+    for (int i = 0; i < sub[0]; ++i) {
+      for (int j = 0; j < sub[1]; ++j) {
+        for (int k = 0; k < sub[2]; ++k) {
+          const Eigen::Vector3d p =
+              corner + Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(grid.cell);
+          ++evaluations;
+          cells.push_back({f.Evaluate(p, true), p});
+        }
       }
     }
   }

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstring>
 #include <iostream>
+#include <map>
+#include <optional>
 
 #include "monitor_common/csv.h"
 #include "monitor_common/options.h"
@@ -15,6 +17,14 @@ int Usage(const std::string& message) {
             << "\nusage: sarfid_offline --reads R.csv --poses P.csv --out T.csv [--params F.yaml] "
                "[--volume xmin,xmax,ymin,ymax,zmin,zmax]\n";
   return 2;
+}
+
+std::string ReasonList(const std::map<std::string, int>& reasons) {
+  std::string text;
+  for (const auto& [reason, count] : reasons) {
+    text += (text.empty() ? ": " : ", ") + reason + " " + std::to_string(count);
+  }
+  return text;
 }
 
 }  // namespace
@@ -54,18 +64,25 @@ int main(int argc, char** argv) {
     const auto reads = LoadReads(reads_path, poses, &counts);
     std::vector<TagEstimate> tags;
     int n_ok = 0, n_ambiguous = 0, n_insufficient = 0;
+    std::map<std::string, int> reasons;  // why not ok
     for (const auto& [epc, tag_reads] : reads) {
       tags.push_back(SolveTag(tag_reads, options.solver,
                               volume_text.empty() ? std::nullopt : std::optional<Volume>(volume)));
       tags.back().epc = epc;
       const TagStatus s = tags.back().status;
+      if (s != TagStatus::kOk) {
+        std::string reason = tags.back().reason;
+        reason = reason.substr(0, reason.find(" ("));
+        ++reasons[reason];
+      }
       (s == TagStatus::kOk ? n_ok : s == TagStatus::kAmbiguous ? n_ambiguous : n_insufficient)++;
     }
     WriteTagsCsv(out_path, tags);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "sarfid_offline: " << tags.size() << " tags (" << n_ok << " ok, " << n_ambiguous
-              << " ambiguous, " << n_insufficient << " insufficient) from " << counts.Summary()
+              << " ambiguous, " << n_insufficient << " insufficient" << ReasonList(reasons)
+              << ") from " << counts.Summary()
               << " -> " << out_path << " in " << seconds << " s" << std::endl;
     return 0;
   } catch (const std::exception& e) {

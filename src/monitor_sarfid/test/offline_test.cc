@@ -213,24 +213,11 @@ TEST(ParseVolumeTest, Parses) {
   EXPECT_FALSE(ParseVolume("0,1,0,1,0,nan", &v));
 }
 
-void CollectKeys(const YAML::Node& node, const std::string& prefix, std::vector<std::string>* out) {
-  for (const auto& item : node) {
-    const std::string key = prefix + item.first.as<std::string>();
-    if (item.second.IsMap())
-      CollectKeys(item.second, key + ".", out);
-    else
-      out->push_back(key);
+TEST(ParamsFilesTest, SarfidYamlFilesListEveryKey) {
+  for (const char* name : {"sarfid.yaml", "sarfid_offline.yaml"}) {
+    const std::string path = std::string(MONITOR_PARAMS_DIR) + "/" + name;
+    EXPECT_EQ(monitor_common::CheckParamsFile<SarfidOptions>(path), "") << path;
   }
-}
-
-TEST(ParamsFilesTest, SarfidYamlListsEveryKey) {
-  const std::string path = std::string(MONITOR_PARAMS_DIR) + "/sarfid.yaml";
-  EXPECT_NO_THROW(monitor_common::OptionsFromYamlFile<SarfidOptions>(path));
-  std::vector<std::string> in_file, expected = monitor_common::ListKeys<SarfidOptions>();
-  CollectKeys(monitor_common::LoadYamlFile(path), "", &in_file);
-  std::sort(in_file.begin(), in_file.end());
-  std::sort(expected.begin(), expected.end());
-  EXPECT_EQ(in_file, expected);
 }
 
 }  // namespace

@@ -29,26 +29,29 @@ constexpr double kSpeedOfLight = 299792458.0;  // [m/s]
 struct SolverOptions {
   std::string method = "sarfid";  // sarfid | hologram (the plain per-channel baseline)
   // Reads and sequences.
-  int min_reads = 12;                    // fewer reads of a tag: status insufficient
-  int min_positions = 6;                 // fewer distinct antenna positions: insufficient
+  int min_reads = 12;  // fewer reads of a tag (after the RSSI window): status insufficient
+  double rssi_window_db =
+      10.0;               // reads weaker than the tag's 90th-percentile RSSI by more: not used [dB]
+  int min_positions = 6;  // fewer distinct antenna positions: insufficient
   double min_aperture_m = 0.15;          // largest aperture extent below this: insufficient [m]
   double channel_tolerance_hz = 1000.0;  // frequencies closer than this are one channel [Hz]
   double merge_distance_m = 0.005;       // repeated reads closer than this are merged [m]
-  double outlier_phase_rad = 0.6;        // within a merged group, reads further than this from
-                                         // the group's mean phasor are dropped [rad]
-  bool rssi_weighting = true;            // weight positions by received amplitude (linear)
-  double rssi_weight_floor = 0.1;        // minimum relative amplitude weight, 0..1
+  double outlier_phase_rad =
+      0.6;  // reads this far from their merged group's mean phase are dropped [rad]
+  bool rssi_weighting = true;      // weight positions by received amplitude (linear)
+  double rssi_weight_floor = 0.1;  // minimum relative amplitude weight, 0..1
   // Feasible volume (when no --volume box is given, and always as a beam/range test).
-  double max_range_m = 2.0;           // maximum read range [m]
+  double max_range_m = 3.0;           // maximum read range [m]
   double beam_half_angle_deg = 52.5;  // half of the antenna HPBW (105 deg) [deg]
-  double beam_margin_deg = 20.0;      // cone widened by this: tags are read outside the HPBW [deg]
-  double feasible_fraction = 0.9;     // a cell is feasible when inside the widened beam and range
-                                      // of at least this fraction of the antenna positions, 0..1
+  double beam_margin_deg = 30.0;      // cone widened by this: tags are read outside the HPBW [deg]
+  double feasible_fraction =
+      0.7;  // a cell is feasible in the widened beam and range of this fraction of positions
   // Search: coarse grid, particle swarm from the best cells, local refinement.
+  double feasibility_step_m = 0.2;    // blocks tested for feasibility before the coarse grid [m]
   double coarse_step_m = 0.04;        // coarse grid step [m] (enlarged to respect max_coarse_cells)
-  int max_coarse_cells = 3000;        // upper bound on the number of coarse cells
-  int coarse_max_samples = 48;        // samples used on the coarse grid (evenly subsampled)
-  int pso_seeds = 6;                  // best separated coarse cells, one sub-swarm each
+  int max_coarse_cells = 60000;       // upper bound on the number of coarse cells evaluated
+  int coarse_max_samples = 200;       // samples used on the coarse grid (evenly subsampled)
+  int pso_seeds = 12;                 // best separated coarse cells, one sub-swarm each
   int pso_particles = 4;              // particles per sub-swarm
   int pso_iterations = 10;            // PSO iterations
   double pso_inertia = 0.6;           // velocity inertia
@@ -62,10 +65,10 @@ struct SolverOptions {
   double robust_scale_rad = 0.5;      // Cauchy scale of the residual weights [rad]
   std::string combine = "magnitude";  // magnitude | power: how sequence NCCs are summed
   // Uncertainty and status.
-  double hessian_step_m = 0.005;      // finite-difference step of the peak curvature [m]
-  double min_phase_std_rad = 0.05;    // floor of the phase noise used for the covariance [rad]
-  double ambiguous_sigma_m = 0.15;    // any axis sigma above this: status ambiguous [m]
-  double ambiguous_peak_ratio = 0.9;  // a second peak above this fraction of the best ...
+  double hessian_step_m = 0.005;       // finite-difference step of the peak curvature [m]
+  double min_phase_std_rad = 0.05;     // floor of the phase noise used for the covariance [rad]
+  double ambiguous_sigma_m = 0.15;     // any axis sigma above this: status ambiguous [m]
+  double ambiguous_peak_ratio = 0.95;  // a second peak above this fraction of the best ...
   double ambiguous_peak_distance_m = 0.15;  // ... further than this: status ambiguous [m]
   // Baseline.
   double hologram_step_m = 0.001;  // hologram: final grid step (after a 1 cm pass) [m]
@@ -74,6 +77,7 @@ struct SolverOptions {
   void Visit(V& v) {
     v("method", method);
     v("min_reads", min_reads);
+    v("rssi_window_db", rssi_window_db);
     v("min_positions", min_positions);
     v("min_aperture_m", min_aperture_m);
     v("channel_tolerance_hz", channel_tolerance_hz);
@@ -85,6 +89,7 @@ struct SolverOptions {
     v("beam_half_angle_deg", beam_half_angle_deg);
     v("beam_margin_deg", beam_margin_deg);
     v("feasible_fraction", feasible_fraction);
+    v("feasibility_step_m", feasibility_step_m);
     v("coarse_step_m", coarse_step_m);
     v("max_coarse_cells", max_coarse_cells);
     v("coarse_max_samples", coarse_max_samples);
@@ -191,6 +196,7 @@ class MatchingFunction {
 };
 
 // Solves one tag. volume: the --volume box (optional). Deterministic for options.seed.
+// Reads weaker than the strongest by more than rssi_window_db are left out first.
 TagEstimate SolveTag(const std::vector<Observation>& observations, const SolverOptions& options,
                      const std::optional<Box>& volume = std::nullopt);
 
@@ -199,8 +205,9 @@ TagEstimate SolveTag(const std::vector<Observation>& observations, const SolverO
 TagEstimate SolveTagHologram(const std::vector<Observation>& observations,
                              const SolverOptions& options, const Box& volume);
 
-// The feasible search box of a tag: the volume (if any) intersected with the range of every
-// antenna position. Empty (min > max on an axis) when nothing is feasible.
+// The feasible search box of a tag: the volume (if any) intersected with the box of the points
+// within max_range_m of at least feasible_fraction of the antenna positions (per-axis quantiles,
+// so it contains every cell IsFeasible accepts). Empty (min > max on an axis) when nothing is.
 Box FeasibleBox(const MatchingFunction& f, const SolverOptions& options,
                 const std::optional<Box>& volume);
 // Whether p is inside the widened beam and range of at least feasible_fraction of the positions.
@@ -211,6 +218,10 @@ bool IsFeasible(const MatchingFunction& f, const SolverOptions& options, const E
 Eigen::Vector3d ExhaustiveGridSearch(const MatchingFunction& f, const SolverOptions& options,
                                      const Box& box, double step_m, double* best_value,
                                      bool check_feasible = true);
+
+// The reads within rssi_window_db of the 90th percentile of the tag's RSSI.
+std::vector<Observation> StrongReads(const std::vector<Observation>& observations,
+                                     double rssi_window_db);
 
 // Synthetic aperture of a set of antenna positions: extent per world axis [m].
 Eigen::Vector3d Aperture(const std::vector<Observation>& observations);
