@@ -109,6 +109,18 @@ TEST(ScenarioTest, EveryErrorNamesTheKeyPath) {
       {"room: {size_m: [6.0, 4.0], height_m: 3.0}", "room: {size_m: [6.0, 4.0], height_m: 1.0}",
        "t.yaml: room.height_m: must be in [2, 20] m"},
       {"name: t\n", "", "t.yaml: name: missing"},
+      {"spacing_m: 0.3,", "spacing_m: 0.3, inset_m: [0.0, 0.9],",
+       "t.yaml: tag_groups[0].inset_m: must be [min, max] within the object's depth"},
+      {"spacing_m: 0.3,", "spacing_m: 0.3, margin_m: 1.5,",
+       "t.yaml: tag_groups[0].margin_m: must be in [0, length/2)"},
+      {"spacing_m: 0.3,", "spacing_m: 0.3, orientation: diagonal,",
+       "t.yaml: tag_groups[0].orientation: must be one of random|vertical|horizontal"},
+      {"count: 6, face: both, height_m: [1.0, 1.2]", "count: 60, face: both, height_m: [1.0, 1.0]",
+       "t.yaml: tag_groups[0].count: does not fit the face"},
+      {"spacing_m: 0.3,", "spacing_m: 0.3, colour: red,",
+       "t.yaml: tag_groups[0].colour: unknown key"},
+      {"size_m: [2.0, 0.4, 2.0]", "size_m: [2.0, 0.4, tall]",
+       "t.yaml: shelves[0].size_m[2]: expected a number"},
   };
   for (const auto& c : cases) {
     const std::string error = ErrorOf(Replace(kBase, c.from, c.to));
