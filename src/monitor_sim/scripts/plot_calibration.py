@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Calibration figures of the simulator (docs/calibration.md) from sim_export output folders.
 
 usage: plot_calibration.py --run A=DIR [--run B=DIR ...] --out-dir docs/img [--tag EPC]
