@@ -1,8 +1,8 @@
 # Safety layer between every velocity source and /cmd_vel (monitor_nav::SafetyOptions; method in
 # docs/navigation.md). Every key with its default; lengths in metres, times in seconds.
 stop_distance_m: 0.10        # stop when an obstacle comes this close to the footprint while braking
-slowdown_distance_m: 0.40    # scale the speed down inside this zone around the footprint
-min_speed_factor: 0.2        # speed factor at the inner edge of the slow-down zone
+slowdown_distance_m: 0.25    # scale the speed down inside this zone around the footprint
+min_speed_factor: 0.3        # speed factor at the inner edge of the slow-down zone
 max_linear_m_s: 0.5          # |v| clamp [m/s]
 max_angular_rad_s: 1.0       # |w| clamp [rad/s]
 braking_decel_m_s2: 0.3      # deceleration the base achieves when stopping [m/s^2]

@@ -39,12 +39,18 @@ int main(int argc, char** argv) {
     if (i + 1 >= argc) return Usage();
     const std::string v = argv[++i];
     try {
-      if (a == "--map") map_path = v;
-      else if (a == "--params") params_path = v;
-      else if (a == "--pairs") pairs = std::stoi(v);
-      else if (a == "--min-distance") min_distance = std::stod(v);
-      else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(v));
-      else return Usage();
+      if (a == "--map")
+        map_path = v;
+      else if (a == "--params")
+        params_path = v;
+      else if (a == "--pairs")
+        pairs = std::stoi(v);
+      else if (a == "--min-distance")
+        min_distance = std::stod(v);
+      else if (a == "--seed")
+        seed = static_cast<unsigned>(std::stoul(v));
+      else
+        return Usage();
     } catch (const std::exception&) {
       return Usage();
     }
@@ -58,8 +64,8 @@ int main(int argc, char** argv) {
     }
     const monitor_map::OccupancyGrid map = monitor_map::LoadMap(map_path);
     auto t0 = std::chrono::steady_clock::now();
-    const monitor_nav::Costmap costmap(map, options.costmap,
-                                       monitor_nav::Footprint(options.footprint).inscribed_radius_m());
+    const monitor_nav::Costmap costmap(
+        map, options.costmap, monitor_nav::Footprint(options.footprint).inscribed_radius_m());
     const double costmap_ms = MsSince(t0);
     std::vector<std::pair<int, int>> free_cells;
     for (int y = 0; y < map.height; ++y) {
@@ -93,9 +99,9 @@ int main(int argc, char** argv) {
     if (ms.empty()) throw std::runtime_error("no start/goal pair far enough apart");
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
-    const double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
-                                            : 0.5 * (sorted[sorted.size() / 2 - 1] +
-                                                     sorted[sorted.size() / 2]);
+    const double median = sorted.size() % 2
+                              ? sorted[sorted.size() / 2]
+                              : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
     std::printf(
         "bench_planner: map %dx%d cells at %.3f m, costmap %.1f ms, %zu plans (>= %.1f m apart, "
         "%d found, longest %.1f m): median %.1f ms, max %.1f ms\n",

@@ -64,7 +64,8 @@ void Costmap::MarkObstacle(const Eigen::Vector2d& p) {
 
 void Costmap::ClearDynamicObstacles() { obstacle_ = static_obstacle_; }
 
-void Costmap::UpdateFromScan(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& ends,
+void Costmap::UpdateFromScan(const Eigen::Vector2d& origin,
+                             const std::vector<Eigen::Vector2d>& ends,
                              const std::vector<bool>& hit) {
   const int w = grid_.width, h = grid_.height;
   if (!origin.allFinite()) return;

@@ -18,8 +18,7 @@ Footprint::Footprint(const FootprintOptions& o)
     : half_length_m_(o.length_m / 2 + o.padding_m),
       half_width_m_(o.width_m / 2 + o.padding_m),
       center_x_m_(o.center_offset_x_m) {
-  inscribed_radius_m_ =
-      std::min(half_width_m_, half_length_m_ - std::fabs(center_x_m_));
+  inscribed_radius_m_ = std::min(half_width_m_, half_length_m_ - std::fabs(center_x_m_));
   circumscribed_radius_m_ = std::hypot(half_length_m_ + std::fabs(center_x_m_), half_width_m_);
 }
 

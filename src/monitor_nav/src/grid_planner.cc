@@ -16,12 +16,18 @@ std::string PlannerOptions::Validate() const {
 
 const char* PlanStatusName(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kStartOffMap: return "start is off the map";
-    case PlanStatus::kGoalOffMap: return "goal is off the map";
-    case PlanStatus::kStartInObstacle: return "start is in an obstacle";
-    case PlanStatus::kGoalInObstacle: return "goal is in an obstacle or too close to one";
-    case PlanStatus::kNoPath: return "no path to the goal";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kStartOffMap:
+      return "start is off the map";
+    case PlanStatus::kGoalOffMap:
+      return "goal is off the map";
+    case PlanStatus::kStartInObstacle:
+      return "start is in an obstacle";
+    case PlanStatus::kGoalInObstacle:
+      return "goal is in an obstacle or too close to one";
+    case PlanStatus::kNoPath:
+      return "no path to the goal";
   }
   return "?";
 }
@@ -82,8 +88,8 @@ PlanResult GridPlanner::Plan(const Costmap& costmap, const Eigen::Vector2d& star
   using Entry = std::pair<float, int>;
   std::vector<Entry> heap_storage;
   heap_storage.reserve(1 << 16);
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open(
-      std::greater<Entry>(), std::move(heap_storage));
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open(std::greater<Entry>(),
+                                                                           std::move(heap_storage));
   const int start_index = index(sx, sy), goal_index = index(gx, gy);
   g[start_index] = 0.0f;
   open.push({heuristic(sx, sy), start_index});
@@ -92,7 +98,8 @@ PlanResult GridPlanner::Plan(const Costmap& costmap, const Eigen::Vector2d& star
   const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   const int kSide[4][2] = {{0, 2}, {0, 3}, {1, 2}, {1, 3}};
-  const float kLen[8] = {1, 1, 1, 1, float(M_SQRT2), float(M_SQRT2), float(M_SQRT2), float(M_SQRT2)};
+  const float kLen[8] = {
+      1, 1, 1, 1, float(M_SQRT2), float(M_SQRT2), float(M_SQRT2), float(M_SQRT2)};
   const float weight = static_cast<float>(options_.cost_weight / 252.0);
   bool found = false;
   while (!open.empty()) {

@@ -110,9 +110,11 @@ int main(int argc, char** argv) {
         route.lateral_tolerance_m, 100.0 * r.shelf_fraction(), r.shelf_bins_within, r.shelf_bins,
         r.lateral_rms_m, r.lateral_max_abs_m);
     for (const auto& st : r.segments) {
-      std::printf("  round %d segment %d: shelf length within %.1f %% (%d/%d bins), rms %.4f m, max %.4f m\n",
-                  st.round + 1, st.segment + 1, 100.0 * st.fraction(), st.bins_within, st.bins,
-                  st.rms_m, st.max_abs_m);
+      std::printf(
+          "  round %d segment %d: shelf length within %.1f %% (%d/%d bins), rms %.4f m, max %.4f "
+          "m\n",
+          st.round + 1, st.segment + 1, 100.0 * st.fraction(), st.bins_within, st.bins, st.rms_m,
+          st.max_abs_m);
     }
     return r.completed && r.contacts == 0 ? 0 : 1;
   } catch (const std::exception& e) {

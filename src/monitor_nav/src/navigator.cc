@@ -25,18 +25,30 @@ std::string NavigatorOptions::Validate() const {
 
 const char* NavStatusName(NavStatus s) {
   switch (s) {
-    case NavStatus::kIdle: return "idle";
-    case NavStatus::kActive: return "active";
-    case NavStatus::kRecovering: return "recovering";
-    case NavStatus::kSucceeded: return "succeeded";
-    case NavStatus::kCanceled: return "canceled";
-    case NavStatus::kNoMap: return "aborted: no map";
-    case NavStatus::kInvalidGoal: return "rejected: goal is not finite";
-    case NavStatus::kGoalOffMap: return "rejected: goal off the map";
-    case NavStatus::kGoalInObstacle: return "rejected: goal in an obstacle";
-    case NavStatus::kStartInObstacle: return "aborted: robot in an obstacle";
-    case NavStatus::kUnreachable: return "aborted: goal unreachable";
-    case NavStatus::kBlocked: return "aborted: path blocked";
+    case NavStatus::kIdle:
+      return "idle";
+    case NavStatus::kActive:
+      return "active";
+    case NavStatus::kRecovering:
+      return "recovering";
+    case NavStatus::kSucceeded:
+      return "succeeded";
+    case NavStatus::kCanceled:
+      return "canceled";
+    case NavStatus::kNoMap:
+      return "aborted: no map";
+    case NavStatus::kInvalidGoal:
+      return "rejected: goal is not finite";
+    case NavStatus::kGoalOffMap:
+      return "rejected: goal off the map";
+    case NavStatus::kGoalInObstacle:
+      return "rejected: goal in an obstacle";
+    case NavStatus::kStartInObstacle:
+      return "aborted: robot in an obstacle";
+    case NavStatus::kUnreachable:
+      return "aborted: goal unreachable";
+    case NavStatus::kBlocked:
+      return "aborted: path blocked";
   }
   return "?";
 }
@@ -76,10 +88,14 @@ NavStatus Navigator::Replan(const Pose2d& pose) {
       return NavStatus::kActive;
     }
     case PlanStatus::kStartOffMap:
-    case PlanStatus::kStartInObstacle: return NavStatus::kStartInObstacle;
-    case PlanStatus::kGoalOffMap: return NavStatus::kGoalOffMap;
-    case PlanStatus::kGoalInObstacle: return NavStatus::kGoalInObstacle;
-    case PlanStatus::kNoPath: return NavStatus::kUnreachable;
+    case PlanStatus::kStartInObstacle:
+      return NavStatus::kStartInObstacle;
+    case PlanStatus::kGoalOffMap:
+      return NavStatus::kGoalOffMap;
+    case PlanStatus::kGoalInObstacle:
+      return NavStatus::kGoalInObstacle;
+    case PlanStatus::kNoPath:
+      return NavStatus::kUnreachable;
   }
   return NavStatus::kUnreachable;
 }
@@ -116,7 +132,8 @@ void Navigator::Cancel() {
 
 void Navigator::SetCurrentVelocity(const VelocityCommand& v) {
   current_ = v;
-  follower_.SetCurrentVelocity(v);
+  // Only a stop resets the controller's acceleration ramp (see RouteFollower).
+  if (v.v_m_s == 0.0 && v.w_rad_s == 0.0) follower_.SetCurrentVelocity(v);
 }
 
 VelocityCommand Navigator::Update(double t_s, const Pose2d& pose, const ScanMap& scan) {
@@ -170,12 +187,13 @@ VelocityCommand Navigator::Update(double t_s, const Pose2d& pose, const ScanMap&
         Finish(NavStatus::kSucceeded, "goal reached");
         return VelocityCommand();
       }
-      cmd.w_rad_s = std::clamp(options_.controller.heading_gain * err,
-                               -options_.controller.max_angular_rad_s,
-                               options_.controller.max_angular_rad_s);
+      cmd.w_rad_s =
+          std::clamp(options_.controller.heading_gain * err, -options_.controller.max_angular_rad_s,
+                     options_.controller.max_angular_rad_s);
       return cmd;
     }
-    case Phase::kFollow: break;
+    case Phase::kFollow:
+      break;
   }
 
   if (t_s - last_plan_s_ >= options_.replan_period_s) {
@@ -204,14 +222,15 @@ VelocityCommand Navigator::Update(double t_s, const Pose2d& pose, const ScanMap&
     blocked_since_s_ = t_s;
     if (Replan(pose) == NavStatus::kActive) {
       last_plan_s_ = t_s;
-      const double ahead = follower_.FirstBlocked(*costmap_, 0.0, options_.controller.obstacle_check_m);
+      const double ahead =
+          follower_.FirstBlocked(*costmap_, 0.0, options_.controller.obstacle_check_m);
       if (ahead < 0.0) return out.command;
     }
   }
   if (t_s - blocked_since_s_ >= options_.blocked_wait_s) {
     if (feedback_.recoveries >= options_.max_recoveries) {
-      Finish(NavStatus::kBlocked, "path blocked after " + std::to_string(feedback_.recoveries) +
-                                      " recoveries");
+      Finish(NavStatus::kBlocked,
+             "path blocked after " + std::to_string(feedback_.recoveries) + " recoveries");
       return VelocityCommand();
     }
     ++feedback_.recoveries;

@@ -31,10 +31,14 @@ std::string ControllerOptions::Validate() const {
 
 const char* FollowStatusName(FollowStatus s) {
   switch (s) {
-    case FollowStatus::kFollowing: return "following";
-    case FollowStatus::kGoalReached: return "goal reached";
-    case FollowStatus::kBlocked: return "blocked";
-    case FollowStatus::kNoPath: return "no path";
+    case FollowStatus::kFollowing:
+      return "following";
+    case FollowStatus::kGoalReached:
+      return "goal reached";
+    case FollowStatus::kBlocked:
+      return "blocked";
+    case FollowStatus::kNoPath:
+      return "no path";
   }
   return "?";
 }

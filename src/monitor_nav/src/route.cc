@@ -11,9 +11,12 @@ namespace monitor_nav {
 
 const char* ShelfSideName(ShelfSide s) {
   switch (s) {
-    case ShelfSide::kNone: return "none";
-    case ShelfSide::kLeft: return "left";
-    case ShelfSide::kRight: return "right";
+    case ShelfSide::kNone:
+      return "none";
+    case ShelfSide::kLeft:
+      return "left";
+    case ShelfSide::kRight:
+      return "right";
   }
   return "?";
 }
@@ -90,8 +93,8 @@ InventoryRoute ParseRoute(const std::string& text, const std::string& source) {
     throw RouteError(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root || !root.IsMap()) throw RouteError(source + ": expected a map with 'waypoints'");
-  parser.CheckKeys(root, "",
-                   {"frame_id", "speed_m_s", "rounds", "closed", "lateral_tolerance_m", "waypoints"});
+  parser.CheckKeys(
+      root, "", {"frame_id", "speed_m_s", "rounds", "closed", "lateral_tolerance_m", "waypoints"});
   InventoryRoute route;
   if (root["frame_id"]) {
     if (!root["frame_id"].IsScalar() || root["frame_id"].Scalar().empty()) {
@@ -149,7 +152,8 @@ InventoryRoute ParseRoute(const std::string& text, const std::string& source) {
     } else if (wp.shelf_side != ShelfSide::kNone) {
       parser.Fail(w, key + ".standoff_m", "required with shelf_side");
     }
-    if (!route.waypoints.empty() && (wp.position_m - route.waypoints.back().position_m).norm() < 1e-3) {
+    if (!route.waypoints.empty() &&
+        (wp.position_m - route.waypoints.back().position_m).norm() < 1e-3) {
       parser.Fail(w, key, "same position as the previous waypoint");
     }
     route.waypoints.push_back(wp);
@@ -160,7 +164,8 @@ InventoryRoute ParseRoute(const std::string& text, const std::string& source) {
   }
   if (route.closed &&
       (route.waypoints.front().position_m - route.waypoints.back().position_m).norm() < 1e-3) {
-    parser.Fail(wps[wps.size() - 1], "waypoints", "a closed route must not repeat its first waypoint");
+    parser.Fail(wps[wps.size() - 1], "waypoints",
+                "a closed route must not repeat its first waypoint");
   }
   return route;
 }

@@ -12,6 +12,7 @@ std::string RouteFollowerOptions::Validate() const {
       .NonNegative("max_offset_m", max_offset_m)
       .Positive("rejoin_ahead_m", rejoin_ahead_m)
       .NonNegative("rejoin_clearance_m", rejoin_clearance_m)
+      .NonNegative("detour_clearance_m", detour_clearance_m)
       .NonNegative("blocked_wait_s", blocked_wait_s)
       .That(detour_timeout_s > blocked_wait_s, "detour_timeout_s", "must be > blocked_wait_s")
       .Nested("footprint", footprint.Validate())
@@ -19,39 +20,52 @@ std::string RouteFollowerOptions::Validate() const {
       .Nested("costmap", costmap.Validate())
       .Nested("planner", planner.Validate())
       .Nested("shelf", shelf.Validate())
-      .That(costmap.inflation_radius_m >= Footprint(footprint).circumscribed_radius_m(),
-            "costmap.inflation_radius_m", "must be >= the footprint's circumscribed radius")
+      .That(costmap.inflation_radius_m >=
+                Footprint(footprint).circumscribed_radius_m() + detour_clearance_m,
+            "costmap.inflation_radius_m",
+            "must be >= the footprint's circumscribed radius + detour_clearance_m")
       .error();
 }
 
 const char* RouteStateName(RouteState s) {
   switch (s) {
-    case RouteState::kIdle: return "idle";
-    case RouteState::kFollowing: return "following";
-    case RouteState::kWaiting: return "waiting: route blocked";
-    case RouteState::kDetour: return "detour";
-    case RouteState::kFinished: return "finished";
-    case RouteState::kFailed: return "failed";
+    case RouteState::kIdle:
+      return "idle";
+    case RouteState::kFollowing:
+      return "following";
+    case RouteState::kWaiting:
+      return "waiting: route blocked";
+    case RouteState::kDetour:
+      return "detour";
+    case RouteState::kFinished:
+      return "finished";
+    case RouteState::kFailed:
+      return "failed";
   }
   return "?";
 }
 
-// The costmap inflates by the circumscribed radius: wherever a path cell is below kInscribed the
-// robot can stand in any orientation, so the turns on the spot and the detours need no extra check.
+// The costmap inflates by the circumscribed radius plus detour_clearance_m: wherever a path cell is
+// below kInscribed the robot can turn on the spot without entering the safety layer's stop zone.
 RouteFollower::RouteFollower(const InventoryRoute& route, const RouteFollowerOptions& options,
                              const monitor_map::OccupancyGrid& map)
     : route_(route),
       options_(options),
       footprint_(options.footprint),
-      costmap_(map, options.costmap, footprint_.circumscribed_radius_m()),
+      costmap_(map, options.costmap,
+               footprint_.circumscribed_radius_m() + options.detour_clearance_m),
       planner_(options.planner),
       segment_(options.controller, footprint_),
       detour_(options.controller, footprint_) {}
 
 void RouteFollower::SetCurrentVelocity(const VelocityCommand& v) {
   current_ = v;
-  segment_.SetCurrentVelocity(v);
-  detour_.SetCurrentVelocity(v);
+  // Only a stop resets the controllers' acceleration ramps: feeding back a slowed-down command
+  // would compound with the safety layer's scaling (v -> f * (v + a dt) -> ...) into a crawl.
+  if (v.v_m_s == 0.0 && v.w_rad_s == 0.0) {
+    segment_.SetCurrentVelocity(v);
+    detour_.SetCurrentVelocity(v);
+  }
 }
 
 void RouteFollower::Start() {
@@ -100,10 +114,9 @@ void RouteFollower::UpdateShelfOffset(const Pose2d& pose,
       feedback_.shelf_error_m = fit.distance_m - wp.standoff_m;
     }
   }
-  const double offset =
-      have_face_ ? std::clamp(face_estimate_m_ - side * wp.standoff_m, -options_.max_offset_m,
-                              options_.max_offset_m)
-                 : 0.0;
+  const double offset = have_face_ ? std::clamp(face_estimate_m_ - side * wp.standoff_m,
+                                                -options_.max_offset_m, options_.max_offset_m)
+                                   : 0.0;
   segment_.SetLateralOffset(offset);
   feedback_.lateral_offset_m = offset;
 }
@@ -164,11 +177,21 @@ VelocityCommand RouteFollower::Update(double t_s, const Pose2d& pose, const Scan
     stalled_since_s_ = -1.0;
   } else if (stalled_since_s_ < 0.0) {
     stalled_since_s_ = t_s;
-  } else if (t_s - stalled_since_s_ > options_.detour_timeout_s) {
+  }
+  if (stalled && t_s - stalled_since_s_ > options_.detour_timeout_s) {
     feedback_.state = RouteState::kFailed;
-    feedback_.message = "held by the safety layer for " + std::to_string(t_s - stalled_since_s_) +
-                        " s";
+    feedback_.message =
+        "held by the safety layer for " + std::to_string(t_s - stalled_since_s_) + " s";
     return VelocityCommand();
+  }
+  if (stalled && stalled_since_s_ >= 0.0 && t_s - stalled_since_s_ >= options_.blocked_wait_s &&
+      (feedback_.state == RouteState::kFollowing || feedback_.state == RouteState::kDetour)) {
+    // The safety layer refuses the motion the controller insists on: a new detour from here.
+    if (PlanDetour(pose, segment_.Project(pose.position(), segment_.progress_m()))) {
+      feedback_.state = RouteState::kDetour;
+      stalled_since_s_ = -1.0;
+      commanded_ = VelocityCommand();
+    }
   }
   const VelocityCommand cmd = Step(t_s, dt, pose, points_base);
   commanded_ = cmd;

@@ -23,12 +23,18 @@ std::string SafetyOptions::Validate() const {
 
 const char* SafetyStateName(SafetyState s) {
   switch (s) {
-    case SafetyState::kClear: return "clear";
-    case SafetyState::kSlowed: return "slowed";
-    case SafetyState::kStoppedObstacle: return "stopped: obstacle";
-    case SafetyState::kStoppedScanStale: return "stopped: scan stale";
-    case SafetyState::kStoppedLocalization: return "stopped: localization lost";
-    case SafetyState::kStoppedInvalid: return "stopped: invalid command";
+    case SafetyState::kClear:
+      return "clear";
+    case SafetyState::kSlowed:
+      return "slowed";
+    case SafetyState::kStoppedObstacle:
+      return "stopped: obstacle";
+    case SafetyState::kStoppedScanStale:
+      return "stopped: scan stale";
+    case SafetyState::kStoppedLocalization:
+      return "stopped: localization lost";
+    case SafetyState::kStoppedInvalid:
+      return "stopped: invalid command";
   }
   return "?";
 }
@@ -78,8 +84,8 @@ double SafetyLayer::MinClearanceAlongArc(double v, double w, double travel_m,
 }
 
 SafetyResult SafetyLayer::Filter(const VelocityCommand& in,
-                                 const std::vector<Eigen::Vector2d>& all_pts,
-                                 double scan_age_s, bool localization_ok) const {
+                                 const std::vector<Eigen::Vector2d>& all_pts, double scan_age_s,
+                                 bool localization_ok) const {
   SafetyResult out;
   out.min_clearance_m = std::numeric_limits<double>::infinity();
   auto stop = [&](SafetyState state, const std::string& reason) {

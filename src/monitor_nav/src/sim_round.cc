@@ -61,7 +61,8 @@ SimRoundResult RunSimRound(const monitor_sim::Scenario& scenario, const Inventor
   start.yaw_rad = std::atan2(d0.y(), d0.x());
   monitor_sim::MotionOptions motion;
   monitor_sim::DriveModel drive(start, motion);
-  const int substeps = std::max(1, static_cast<int>(std::lround(o.control_period_s / motion.step_s)));
+  const int substeps =
+      std::max(1, static_cast<int>(std::lround(o.control_period_s / motion.step_s)));
 
   // Shelf bins: per (round, segment), the bins along the segment that face a shelf.
   struct Bins {
@@ -133,7 +134,8 @@ SimRoundResult RunSimRound(const monitor_sim::Scenario& scenario, const Inventor
       double r = world.CastRay(laser, truth.yaw_rad + rel, o.scan_max_range_m);
       const bool hit = std::isfinite(r);
       r = hit ? std::max(0.05, r + noise(rng)) : o.scan_max_range_m;
-      const Eigen::Vector2d q = o.laser_offset_m + r * Eigen::Vector2d(std::cos(rel), std::sin(rel));
+      const Eigen::Vector2d q =
+          o.laser_offset_m + r * Eigen::Vector2d(std::cos(rel), std::sin(rel));
       scan.ends_map.push_back(base_to_map(q));
       scan.hit.push_back(hit);
       if (hit) points_base.push_back(q);

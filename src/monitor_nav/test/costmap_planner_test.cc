@@ -48,12 +48,16 @@ TEST(CostmapTest, InteriorCellsInflateLikeTheirBoundary) {
     for (int x = 0; x < 30; ++x) {
       int d2 = 1 << 30;  // squared distance in cells
       for (int oy = 10; oy < 20; ++oy)
-        for (int ox = 10; ox < 20; ++ox) d2 = std::min(d2, (x - ox) * (x - ox) + (y - oy) * (y - oy));
+        for (int ox = 10; ox < 20; ++ox)
+          d2 = std::min(d2, (x - ox) * (x - ox) + (y - oy) * (y - oy));
       const double d = std::sqrt(d2) * 0.05;
       uint8_t want = 0;
-      if (d2 == 0) want = Costmap::kLethal;
-      else if (d2 <= 9) want = Costmap::kInscribed;  // 0.15 m = 3 cells
-      else if (d2 <= 64) want = static_cast<uint8_t>(std::floor(252.0 * std::exp(-8.0 * (d - 0.15))));
+      if (d2 == 0)
+        want = Costmap::kLethal;
+      else if (d2 <= 9)
+        want = Costmap::kInscribed;  // 0.15 m = 3 cells
+      else if (d2 <= 64)
+        want = static_cast<uint8_t>(std::floor(252.0 * std::exp(-8.0 * (d - 0.15))));
       ASSERT_EQ(cm.Cost(x, y), want) << x << "," << y;
     }
   }
@@ -63,7 +67,7 @@ TEST(CostmapTest, MarkingAndRayTracedClearing) {
   auto grid = FreeGrid(100, 100, 0.05);
   grid.At(80, 50) = 100;  // a static wall cell
   Costmap cm(grid, NoInflation(), 0.0);
-  const Eigen::Vector2d origin(0.525, 2.525);  // centre of cell (10, 50)
+  const Eigen::Vector2d origin(0.525, 2.525);           // centre of cell (10, 50)
   cm.UpdateFromScan(origin, {{2.025, 2.525}}, {true});  // hit at cell (40, 50)
   cm.Inflate();
   EXPECT_TRUE(cm.Obstacle(40, 50));
@@ -174,9 +178,9 @@ TEST(GridPlannerTest, ErrorStatuses) {
   const PlanResult r = GridPlanner(tol).Plan(cm, {1.0, 1.0}, {1.55, 1.55});
   ASSERT_EQ(r.status, PlanStatus::kOk);
   EXPECT_LT((r.path_map.back() - Eigen::Vector2d(1.55, 1.55)).norm(), 0.15);
-  for (PlanStatus s : {PlanStatus::kOk, PlanStatus::kStartOffMap, PlanStatus::kGoalOffMap,
-                       PlanStatus::kStartInObstacle, PlanStatus::kGoalInObstacle,
-                       PlanStatus::kNoPath}) {
+  for (PlanStatus s :
+       {PlanStatus::kOk, PlanStatus::kStartOffMap, PlanStatus::kGoalOffMap,
+        PlanStatus::kStartInObstacle, PlanStatus::kGoalInObstacle, PlanStatus::kNoPath}) {
     EXPECT_STRNE(PlanStatusName(s), "?");
   }
 }
@@ -194,7 +198,9 @@ TEST(GridPlannerTest, EscapesTheInscribedZone) {
   bool left = false;
   for (const auto& p : r.path_map) {
     if (cm.CostAt(p) < Costmap::kInscribed) left = true;
-    if (left) EXPECT_LT(cm.CostAt(p), Costmap::kInscribed);  // never re-enters
+    if (left) {
+      EXPECT_LT(cm.CostAt(p), Costmap::kInscribed);  // never re-enters
+    }
   }
 }
 

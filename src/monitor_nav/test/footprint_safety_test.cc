@@ -155,10 +155,9 @@ TEST(SafetyLayerTest, NeverDrivesIntoObstacles) {
     const SafetyResult r = layer.Filter(cmd, pts, 0.0, true);
     if (IsStopped(r.state)) ++stopped;
     const double before = layer.ClearanceAt(Eigen::Vector3d::Zero(), pts);
-    const double after = layer.MinClearanceAlongArc(r.command.v_m_s, r.command.w_rad_s,
-                                                    0.1 * (std::fabs(r.command.v_m_s) + 0.4 *
-                                                           std::fabs(r.command.w_rad_s)),
-                                                    pts);
+    const double after = layer.MinClearanceAlongArc(
+        r.command.v_m_s, r.command.w_rad_s,
+        0.1 * (std::fabs(r.command.v_m_s) + 0.4 * std::fabs(r.command.w_rad_s)), pts);
     EXPECT_GE(after, std::min(before, layer.options().stop_distance_m) - 1e-3) << trial;
   }
   EXPECT_GT(stopped, 10);

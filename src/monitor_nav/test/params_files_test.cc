@@ -17,9 +17,9 @@ TEST(ParamsFilesTest, SafetyLayerYaml) {
 }
 
 TEST(ParamsFilesTest, NavigationYaml) {
-  EXPECT_EQ(monitor_common::CheckParamsFile<NavigatorOptions>(kParams + "/navigation.yaml",
-                                                              "navigator"),
-            "");
+  EXPECT_EQ(
+      monitor_common::CheckParamsFile<NavigatorOptions>(kParams + "/navigation.yaml", "navigator"),
+      "");
   EXPECT_EQ(monitor_common::CheckParamsFile<RouteFollowerOptions>(kParams + "/navigation.yaml",
                                                                   "route_follower"),
             "");

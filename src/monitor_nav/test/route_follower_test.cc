@@ -49,8 +49,8 @@ TEST(RouteFollowerClosedLoopTest, ObstacleOnRouteNoContactRoundCompleted) {
   EXPECT_GE(r.detours, 1);
   ASSERT_GT(r.shelf_bins, 0);
   for (const auto& st : r.segments) {
-    EXPECT_GE(st.fraction(), 0.90) << "segment " << st.segment << " rms " << st.rms_m << " max "
-                                   << st.max_abs_m;
+    EXPECT_GE(st.fraction(), 0.90)
+        << "segment " << st.segment << " rms " << st.rms_m << " max " << st.max_abs_m;
   }
   RecordProperty("shelf_fraction", std::to_string(r.shelf_fraction()));
 }

@@ -58,7 +58,8 @@ void ExpectError(const std::string& text, const std::string& want) {
 TEST(RouteTest, EveryErrorNamesLineAndKey) {
   ExpectError(Edit("speed_m_s: 0.10", "speed_m_s: fast"),
               "r.yaml:2: speed_m_s: expected a number, got 'fast'");
-  ExpectError(Edit("speed_m_s: 0.10", "speed_m_s: 0"), "r.yaml:2: speed_m_s: must be in (0, 1] m/s");
+  ExpectError(Edit("speed_m_s: 0.10", "speed_m_s: 0"),
+              "r.yaml:2: speed_m_s: must be in (0, 1] m/s");
   ExpectError(Edit("rounds: 3", "rounds: 0"), "r.yaml:3: rounds: must be >= 1");
   ExpectError(Edit("rounds: 3", "rounds: 2.5"), "r.yaml:3: rounds: expected an integer, got '2.5'");
   ExpectError(Edit("closed: true", "closed: maybe"),
@@ -68,7 +69,8 @@ TEST(RouteTest, EveryErrorNamesLineAndKey) {
   ExpectError(Edit("rounds: 3", "round: 3"), "r.yaml:3: round: unknown key");
   ExpectError(Edit("standoff_m: 0.60", "standoff_m: -0.6"),
               "r.yaml:7: waypoints[0].standoff_m: must be > 0");
-  ExpectError(Edit(", standoff_m: 0.60", ""), "r.yaml:7: waypoints[0].standoff_m: required with shelf_side");
+  ExpectError(Edit(", standoff_m: 0.60", ""),
+              "r.yaml:7: waypoints[0].standoff_m: required with shelf_side");
   ExpectError(Edit("shelf_side: left", "shelf_side: up"),
               "r.yaml:7: waypoints[0].shelf_side: expected left, right or none, got 'up'");
   ExpectError(Edit("{x_m: 6.8, y_m: 4.0}", "{x_m: 6.8}"), "r.yaml:8: waypoints[1].y_m: missing");
@@ -82,12 +84,14 @@ TEST(RouteTest, EveryErrorNamesLineAndKey) {
               "r.yaml:8: waypoints[1]: same position as the previous waypoint");
   ExpectError("speed_m_s: 0.1\n", "r.yaml: waypoints: missing");
   ExpectError("waypoints: 3\n", "r.yaml:1: waypoints: expected a list of waypoints");
-  ExpectError("waypoints:\n  - {x_m: 1, y_m: 1}\n", "r.yaml:2: waypoints: needs at least 2 waypoints");
+  ExpectError("waypoints:\n  - {x_m: 1, y_m: 1}\n",
+              "r.yaml:2: waypoints: needs at least 2 waypoints");
   ExpectError("- 1\n", "r.yaml: expected a map with 'waypoints'");
-  ExpectError("closed: false\nwaypoints:\n  - {x_m: 1, y_m: 1}\n"
-              "  - {x_m: 2, y_m: 1, shelf_side: left, standoff_m: 0.5}\n",
-              "r.yaml:4: waypoints[1].shelf_side: the last waypoint of an open route starts no "
-              "segment");
+  ExpectError(
+      "closed: false\nwaypoints:\n  - {x_m: 1, y_m: 1}\n"
+      "  - {x_m: 2, y_m: 1, shelf_side: left, standoff_m: 0.5}\n",
+      "r.yaml:4: waypoints[1].shelf_side: the last waypoint of an open route starts no "
+      "segment");
   ExpectError("waypoints:\n  - {x_m: 1, y_m: 1}\n  - {x_m: 2, y_m: 1}\n  - {x_m: 1, y_m: 1}\n",
               "r.yaml:4: waypoints: a closed route must not repeat its first waypoint");
   try {
@@ -109,7 +113,7 @@ std::vector<Eigen::Vector2d> ShelfScan(double d, double side, double angle, doub
     pts.push_back({x, side * (d + std::tan(angle) * x) / 1.0 + n(rng)});
   }
   for (double x = -1.5; x <= 1.5; x += 0.05) pts.push_back({x, -side * 1.2});  // other side
-  pts.push_back({0.3, side * 0.3});                                           // clutter
+  pts.push_back({0.3, side * 0.3});                                            // clutter
   pts.push_back({NAN, 0.0});
   return pts;
 }

@@ -1,8 +1,8 @@
 // Costmap on an occupancy grid, in costmap_2d's value convention: 0 free, 1..252 decaying cost of
 // the inflation zone, 253 inscribed (the base_link origin there puts the footprint's inscribed
 // circle on an obstacle), 254 lethal (an obstacle cell), 255 unknown (only when
-// unknown_is_obstacle). Static obstacles come from the map (value >= occupied_percent); dynamic ones
-// from scans: UpdateFromScan() clears the cells each ray crosses and marks its end cell, then
+// unknown_is_obstacle). Static obstacles come from the map (value >= occupied_percent); dynamic
+// ones from scans: UpdateFromScan() clears the cells each ray crosses and marks its end cell, then
 // Inflate() recomputes the costs. Static obstacles are never cleared. A local costmap is the same
 // class on an all-free grid around the robot. Not thread-safe.
 #ifndef MONITOR_NAV_COSTMAP_H_
@@ -61,8 +61,8 @@ class Costmap {
   // Ray tracing from the sensor origin to each end point (map frame). hit[k] false: no return
   // (the ray only clears, up to raytrace_range_m). Non-finite end points are skipped. Call
   // Inflate() afterwards.
-  void UpdateFromScan(const Eigen::Vector2d& origin_map, const std::vector<Eigen::Vector2d>& ends_map,
-                      const std::vector<bool>& hit);
+  void UpdateFromScan(const Eigen::Vector2d& origin_map,
+                      const std::vector<Eigen::Vector2d>& ends_map, const std::vector<bool>& hit);
   // Marks a point (e.g. a depth obstacle) as a dynamic obstacle. Call Inflate() afterwards.
   void MarkObstacle(const Eigen::Vector2d& p_map);
   // Back to the static obstacles only. Call Inflate() afterwards.

@@ -3,8 +3,8 @@
 // (1 + cost_weight * cost / 252), so paths keep away from obstacles when there is room. When the
 // start lies in the inscribed zone (not on an obstacle) the search may leave it through inscribed
 // cells, never enter it again. A goal on an untraversable cell moves to the nearest traversable
-// cell within goal_tolerance_m. The octile heuristic is admissible: with cost_weight = 0 the path is
-// a shortest 8-connected path. Stateless; Plan() is thread-safe.
+// cell within goal_tolerance_m. The octile heuristic is admissible: with cost_weight = 0 the path
+// is a shortest 8-connected path. Stateless; Plan() is thread-safe.
 #ifndef MONITOR_NAV_GRID_PLANNER_H_
 #define MONITOR_NAV_GRID_PLANNER_H_
 

@@ -24,13 +24,13 @@
 namespace monitor_nav {
 
 struct NavigatorOptions {
-  double yaw_tolerance_rad = 0.10;     // goal heading reached within [rad]
-  double replan_period_s = 2.0;        // replanning period while following [s], > 0
-  double blocked_wait_s = 2.0;         // blocked longer than this: recovery [s]
-  double rotate_speed_rad_s = 0.4;     // recovery turn on the spot [rad/s]
-  double backoff_distance_m = 0.20;    // recovery back-off distance [m]
-  double backoff_speed_m_s = 0.05;     // recovery back-off speed [m/s]
-  int max_recoveries = 2;              // rounds of recovery before aborting, >= 0
+  double yaw_tolerance_rad = 0.10;   // goal heading reached within [rad]
+  double replan_period_s = 2.0;      // replanning period while following [s], > 0
+  double blocked_wait_s = 2.0;       // blocked longer than this: recovery [s]
+  double rotate_speed_rad_s = 0.4;   // recovery turn on the spot [rad/s]
+  double backoff_distance_m = 0.20;  // recovery back-off distance [m]
+  double backoff_speed_m_s = 0.05;   // recovery back-off speed [m/s]
+  int max_recoveries = 2;            // rounds of recovery before aborting, >= 0
   FootprintOptions footprint;
   ControllerOptions controller;
   CostmapOptions costmap;

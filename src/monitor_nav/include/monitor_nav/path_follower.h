@@ -69,9 +69,9 @@ const char* FollowStatusName(FollowStatus s);
 struct FollowOutput {
   VelocityCommand command;
   FollowStatus status = FollowStatus::kNoPath;
-  double remaining_m = 0.0;      // path length from the projection to the end [m]
-  double cross_track_m = 0.0;    // signed distance of the robot to the (offset) path, left > 0 [m]
-  double blocked_at_m = -1.0;    // arc length of the first blocked path pose, -1 when none [m]
+  double remaining_m = 0.0;    // path length from the projection to the end [m]
+  double cross_track_m = 0.0;  // signed distance of the robot to the (offset) path, left > 0 [m]
+  double blocked_at_m = -1.0;  // arc length of the first blocked path pose, -1 when none [m]
 };
 
 class PathFollower {

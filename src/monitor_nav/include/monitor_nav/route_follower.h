@@ -6,7 +6,8 @@
 // blocked in the costmap (static map plus scan obstacles) it brakes, waits blocked_wait_s, then
 // plans a detour (A*) to a free route point beyond the obstacle and rejoins the route there; a
 // segment still blocked after detour_timeout_s fails the round, and so does a robot the safety
-// layer holds still (commanded motion, zero executed) for that long. Not thread-safe.
+// layer holds still (commanded motion, zero executed) for that long; held for blocked_wait_s it
+// plans a fresh detour from where it stands. Not thread-safe.
 #ifndef MONITOR_NAV_ROUTE_FOLLOWER_H_
 #define MONITOR_NAV_ROUTE_FOLLOWER_H_
 
@@ -25,13 +26,14 @@
 namespace monitor_nav {
 
 struct RouteFollowerOptions {
-  double shelf_gain = 0.2;         // low-pass gain of the shelf-face estimate per valid fit, (0, 1]
-  double shelf_gate_m = 0.15;      // fits farther than this from the map's expectation are ignored [m]
-  double max_offset_m = 0.15;      // largest lateral shift of the tracked line [m]
-  double rejoin_ahead_m = 0.8;     // detour goal: route point this far beyond the blocked pose [m]
-  double rejoin_clearance_m = 0.15;  // detour goal: clearance beyond the circumscribed radius [m]
-  double blocked_wait_s = 1.0;     // wait for a blocked route to clear before detouring [s]
-  double detour_timeout_s = 60.0;  // blocked longer than this: the round fails [s]
+  double shelf_gain = 0.2;      // low-pass gain of the shelf-face estimate per valid fit, (0, 1]
+  double shelf_gate_m = 0.15;   // fits farther than this from the map's expectation are ignored [m]
+  double max_offset_m = 0.15;   // largest lateral shift of the tracked line [m]
+  double rejoin_ahead_m = 0.8;  // detour goal: route point this far beyond the blocked pose [m]
+  double rejoin_clearance_m = 0.05;  // detour goal: clearance beyond the circumscribed radius [m]
+  double detour_clearance_m = 0.10;  // detours keep this beyond the circumscribed radius [m]
+  double blocked_wait_s = 1.0;       // wait for a blocked route to clear before detouring [s]
+  double detour_timeout_s = 60.0;    // blocked longer than this: the round fails [s]
   FootprintOptions footprint;
   ControllerOptions controller;
   CostmapOptions costmap;
@@ -45,6 +47,7 @@ struct RouteFollowerOptions {
     v("max_offset_m", max_offset_m);
     v("rejoin_ahead_m", rejoin_ahead_m);
     v("rejoin_clearance_m", rejoin_clearance_m);
+    v("detour_clearance_m", detour_clearance_m);
     v("blocked_wait_s", blocked_wait_s);
     v("detour_timeout_s", detour_timeout_s);
     v("footprint", footprint);

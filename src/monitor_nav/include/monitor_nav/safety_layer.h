@@ -29,8 +29,8 @@ struct VelocityCommand {
 
 struct SafetyOptions {
   double stop_distance_m = 0.10;      // stop zone around the footprint [m], > 0
-  double slowdown_distance_m = 0.40;  // slow-down zone around the footprint [m], > stop
-  double min_speed_factor = 0.2;      // speed factor at the inner edge of the slow-down zone
+  double slowdown_distance_m = 0.25;  // slow-down zone around the footprint [m], > stop
+  double min_speed_factor = 0.3;      // speed factor at the inner edge of the slow-down zone
   double max_linear_m_s = 0.5;        // |v| clamp [m/s]
   double max_angular_rad_s = 1.0;     // |w| clamp [rad/s]
   double braking_decel_m_s2 = 0.3;    // deceleration the base achieves when stopping [m/s^2]
@@ -69,8 +69,8 @@ inline bool IsStopped(SafetyState s) {
 struct SafetyResult {
   VelocityCommand command;  // what to send to the base
   SafetyState state = SafetyState::kClear;
-  std::string reason;         // "" when clear
-  double min_clearance_m = 0; // smallest footprint clearance over the look-ahead [m]
+  std::string reason;          // "" when clear
+  double min_clearance_m = 0;  // smallest footprint clearance over the look-ahead [m]
 };
 
 class SafetyLayer {

@@ -21,15 +21,15 @@
 namespace monitor_nav {
 
 struct SimRoundOptions {
-  double control_period_s = 0.1;    // follower and safety layer rate (the scan rate) [s]
-  int scan_beams = 360;             // beams over 360 deg
-  double scan_max_range_m = 12.0;   // [m]
-  double scan_noise_std_m = 0.01;   // range noise [m]
-  Eigen::Vector2d laser_offset_m = Eigen::Vector2d(0.22, 0.0);  // laser_link in base_link [m]
+  double control_period_s = 0.1;   // follower and safety layer rate (the scan rate) [s]
+  int scan_beams = 360;            // beams over 360 deg
+  double scan_max_range_m = 12.0;  // [m]
+  double scan_noise_std_m = 0.01;  // range noise [m]
+  Eigen::Vector2d laser_offset_m = Eigen::Vector2d(0.22, 0.0);    // laser_link in base_link [m]
   Eigen::Vector2d localization_bias_m = Eigen::Vector2d::Zero();  // estimate minus truth [m]
-  double map_resolution_m = 0.05;   // [m]
-  double max_time_s = 900.0;        // give up after [s]
-  double shelf_bin_m = 0.02;        // bin of the shelf-length statistics [m]
+  double map_resolution_m = 0.05;                                 // [m]
+  double max_time_s = 900.0;                                      // give up after [s]
+  double shelf_bin_m = 0.02;  // bin of the shelf-length statistics [m]
   unsigned seed = 1;
   std::vector<monitor_sim::Object> obstacles;  // in the world, not in the map
   std::string trace_path;  // when set: CSV t,x,y,yaw,state,round,segment,v,w,safety per step
@@ -47,10 +47,10 @@ struct SimRoundResult {
   bool completed = false;
   std::string message;
   double time_s = 0.0;
-  int contacts = 0;                 // contact events (rising edges)
-  double min_clearance_m = 0.0;     // smallest true clearance of the base rectangle [m]
+  int contacts = 0;              // contact events (rising edges)
+  double min_clearance_m = 0.0;  // smallest true clearance of the base rectangle [m]
   int detours = 0;
-  int safety_stops = 0;             // control steps the safety layer stopped
+  int safety_stops = 0;  // control steps the safety layer stopped
   // Over every shelf segment of every round: shelf-length bins whose largest |distance - standoff|
   // is within the route's lateral_tolerance_m (unvisited bins count as outside).
   int shelf_bins = 0, shelf_bins_within = 0;

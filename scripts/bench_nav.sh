@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Navigation figures (issue 9); recorded in docs/BENCHMARKS_nav.md.
+#  1. Planning across the Willow Garage map of shared/data (maps/willow-full-0.05.yaml, 1165 x 945
+#     cells): costmap build time, then A* between 50 random free cells at least 20 m apart (seed 1),
+#     median and maximum wall time per plan (bench_planner, params/navigation.yaml [navigator]).
+#  2. Closed-loop inventory rounds in the simulator (nav_sim_round: drive mode, 360-beam scans
+#     ray-cast in the scenario's world, the route follower plus the safety layer), 3 rounds each:
+#     contacts, minimum clearance, detours, share of the shelf length within +-5 cm of the
+#     standoff, lateral rms / max. Runs: shop_A with a box on the return leg and the localization
+#     6 cm off; shop_A with a box in the shelf aisle; shop_B and shop_C without obstacles,
+#     localization 4 cm off.
+# MONITOR_NAV_BIN overrides the binaries' folder (e.g. /tmp/monitor_ws_NAME/devel/lib/monitor_nav).
+set -euo pipefail
+source "$(dirname "$0")/env.sh"
+bin="${MONITOR_NAV_BIN:-$MONITOR_ROOT/catkin_ws/devel/lib/monitor_nav}"
+for b in "$bin/bench_planner" "$bin/nav_sim_round"; do
+  if [ ! -x "$b" ]; then
+    echo "bench_nav: $b not built; run 'make build' first" >&2
+    exit 127
+  fi
+done
+params="$MONITOR_ROOT/params"
+map="$MONITOR_DATA/maps/willow-full-0.05.yaml"
+echo "== planning (A*, inflated costmap) on $map"
+if [ -f "$map" ]; then
+  "$bin/bench_planner" --map "$map" --params "$params/navigation.yaml" --pairs 50 --seed 1
+else
+  echo "bench_nav: planning skipped: no $map (set MONITOR_DATA)"
+fi
+round() {
+  echo "== $*"
+  "$bin/nav_sim_round" --params "$params/navigation.yaml" --safety "$params/safety_layer.yaml" \
+    --rounds 3 "$@" || true
+}
+round --scenario "$params/scenarios/shop_A.yaml" --route "$params/routes/shop_A.yaml" \
+  --box 4.5,3.2,0.3 --bias 0,0.06
+round --scenario "$params/scenarios/shop_A.yaml" --route "$params/routes/shop_A.yaml" \
+  --box 4.5,4.0,0.3 --bias 0,0.06
+round --scenario "$params/scenarios/shop_B.yaml" --route "$params/routes/shop_B.yaml" --bias 0,0.04
+round --scenario "$params/scenarios/shop_C.yaml" --route "$params/routes/shop_C.yaml" --bias 0,0.04
