@@ -1,0 +1,88 @@
+// The sim_export tool end to end on the tiny scenario: exit codes, one-line messages, the files
+// and their headers, determinism.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result RunTool(const std::string& args) {
+  const std::string log = testing::TempDir() + "sim_export_test.log";
+  const std::string command = std::string(SIM_EXPORT_BIN) + " " + args + " > " + log + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WEXITSTATUS(status), s.str()};
+}
+
+std::string FirstLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kTiny = std::string(MONITOR_PARAMS_DIR) + "/scenarios/tiny.yaml";
+
+TEST(SimExportTest, WritesTheDatasets) {
+  const std::string out = testing::TempDir() + "sim_export_a";
+  const Result r = RunTool("--scenario " + kTiny + " --out " + out + " --duration 8");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("sim_export: tiny, rotating antennas, 8.0 s simulated", 0), 0u)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
+  EXPECT_EQ(FirstLine(out + "/reads.csv"),
+            "t,epc,antenna,frequency_hz,phase_rad,rssi_dbm,doppler_hz,reader_timestamp_us");
+  EXPECT_EQ(FirstLine(out + "/antenna_poses.csv"), "t,antenna,x,y,z,qx,qy,qz,qw");
+  EXPECT_EQ(FirstLine(out + "/tags_ground_truth.csv"), "epc,x,y,z,class,target");
+  for (const char* f : {"groundtruth.txt", "t265.txt", "wheel_odom.txt", "scans.csv", "map.yaml",
+                        "map.pgm", "arm_angles.csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  }
+  // Same seed, same run; another seed, another run.
+  const std::string again = testing::TempDir() + "sim_export_b";
+  ASSERT_EQ(RunTool("--scenario " + kTiny + " --out " + again + " --duration 8").code, 0);
+  EXPECT_EQ(Slurp(out + "/reads.csv"), Slurp(again + "/reads.csv"));
+  const std::string other = testing::TempDir() + "sim_export_c";
+  ASSERT_EQ(RunTool("--scenario " + kTiny + " --out " + other + " --duration 8 --seed 5").code, 0);
+  EXPECT_NE(Slurp(out + "/reads.csv"), Slurp(other + "/reads.csv"));
+}
+
+TEST(SimExportTest, BadUsageAndBadInput) {
+  Result r = RunTool("--scenario " + kTiny);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output.rfind("sim_export: --scenario and --out are required\n", 0), 0u) << r.output;
+  r = RunTool("--scenario " + kTiny + " --out /tmp/x --antennas spinning");
+  EXPECT_EQ(r.code, 2);
+  const std::string bad = testing::TempDir() + "sim_export_bad.yaml";
+  {
+    std::ofstream f(bad);
+    f << "name: bad\nroom: {size_m: [4.0, 3.0]}\ntags:\n"
+         "  - {epc: \"E28000000000000000000001\", position_m: [5.0, 1.0, 1.0]}\n"
+         "route: {waypoints_m: [[1, 1], [2, 1], [2, 2]]}\n";
+  }
+  r = RunTool("--scenario " + bad + " --out " + testing::TempDir() + "sim_export_bad");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.output, "sim_export: " + bad + ": tags[0].position_m: outside the room\n");
+}
+
+}  // namespace
