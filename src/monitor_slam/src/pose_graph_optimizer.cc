@@ -27,6 +27,7 @@ std::string PoseGraphOptions::Validate() const {
             "switch_accept_threshold", "must be in (0, 1)")
       .Positive("cauchy_scale", cauchy_scale)
       .NonNegative("outlier_chi2", outlier_chi2)
+      .NonNegative("reinstate_chi2", reinstate_chi2)
       .That(max_iterations >= 1, "max_iterations", "must be >= 1")
       .Positive("function_tolerance", function_tolerance)
       .Positive("gradient_tolerance", gradient_tolerance)
@@ -290,7 +291,7 @@ void RunStages(const PoseGraphOptions& o, const std::vector<std::pair<int, int>>
       if (rejected[k]) result->rejected_edges.push_back(k);
     }
   }
-  if (!robust || o.reoptimize_inliers) {
+  auto solve_plain = [&]() {
     ceres::Problem problem;
     add_nodes(&problem);
     for (size_t k = 0; k < n; ++k) {
@@ -299,6 +300,29 @@ void RunStages(const PoseGraphOptions& o, const std::vector<std::pair<int, int>>
     ceres::Solver::Summary summary;
     ceres::Solve(solver_options, &problem, &summary);
     Accumulate(summary, result);
+  };
+  if (!robust || o.reoptimize_inliers) solve_plain();
+  if (robust && o.reoptimize_inliers) {
+    // A rejected link that agrees with the solution of the accepted ones (chi2 below
+    // reinstate_chi2) was a borderline true loop closure: take it back. False links disagree by
+    // orders of magnitude.
+    const double reinstate =
+        o.reinstate_chi2 > 0.0 ? o.reinstate_chi2 : 3.0 * DefaultOutlierChi2(dim);
+    for (int round = 0; round < 3; ++round) {
+      bool changed = false;
+      for (size_t k = 0; k < n; ++k) {
+        if (rejected[k] && edge_chi2(k) < reinstate) {
+          rejected[k] = false;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+      solve_plain();
+    }
+    result->rejected_edges.clear();
+    for (size_t k = 0; k < n; ++k) {
+      if (rejected[k]) result->rejected_edges.push_back(k);
+    }
   }
   result->final_chi2 = 0.0;
   result->final_chi2_inliers = 0.0;
@@ -442,7 +466,15 @@ OptimizationResult Optimize(const PoseGraphOptions& options, PoseGraph3* graph) 
   std::map<int, std::array<double, 7>> x;
   std::map<int, std::array<double, 3>> planar;
   std::map<int, PlanarNode> planar_const;
-  for (const auto& [id, p] : graph->nodes) {
+  PoseGraph3 start_graph = *graph;
+  if (options.initial_guess == "linear" && !options.planar) {
+    if (options.robust == "none") {
+      LinearInitialization({}, &start_graph);
+    } else {
+      RobustLinearInitialization(options.loop_min_id_gap, DefaultOutlierChi2(6), 10, &start_graph);
+    }
+  }
+  for (const auto& [id, p] : start_graph.nodes) {
     x[id] = {p.t.x(), p.t.y(), p.t.z(), p.q.x(), p.q.y(), p.q.z(), p.q.w()};
     const Eigen::Matrix3d R = p.q.toRotationMatrix();
     const double yaw = std::atan2(R(1, 0), R(0, 0));

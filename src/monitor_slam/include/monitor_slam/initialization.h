@@ -23,6 +23,14 @@ bool LinearInitialization(const std::vector<double>& weights, PoseGraph2* graph)
 bool RobustLinearInitialization(int loop_min_id_gap, double scale_chi2, int iterations,
                                 PoseGraph2* graph);
 
+// SE(3) counterpart (chordal relaxation, after Carlone et al., "Initialization techniques for 3D
+// SLAM", ICRA 2015): rotations by linear least squares on R_j = R_i Z_ij over the 9 entries of
+// each rotation matrix (weight: mean of the rotation block's diagonal information), projected
+// onto SO(3) by SVD; then positions by linear least squares given the rotations.
+bool LinearInitialization(const std::vector<double>& weights, PoseGraph3* graph);
+bool RobustLinearInitialization(int loop_min_id_gap, double scale_chi2, int iterations,
+                                PoseGraph3* graph);
+
 }  // namespace monitor_slam
 
 #endif  // MONITOR_SLAM_INITIALIZATION_H_

@@ -13,7 +13,9 @@
 //   "none": plain least squares, nothing rejected.
 // With reoptimize_inliers, a final plain least-squares run on the accepted links (odometry plus
 // loop closures not rejected) starts from the robust solution, so that a graph without outliers
-// reaches the same optimum as a plain solver. Odometry links (consecutive ids) are never switched.
+// reaches the same optimum as a plain solver; rejected links whose chi2 at that solution is below
+// reinstate_chi2 are then taken back (borderline true loops) and the run repeated (<= 3 rounds).
+// Odometry links (consecutive ids) are never switched.
 //
 // Initial guess (SE(2) graphs): "linear" replaces the file's poses by the linear approximation of
 // initialization.h over all links (far better than dead reckoning on large loops), "file" keeps
@@ -45,6 +47,8 @@ struct PoseGraphOptions {
   double outlier_chi2 = 0.0;       // chi2 above which a loop link is rejected in "cauchy" mode [-];
                                    // 0 = the 99.9 % chi-square quantile of the link's dimension
   bool reoptimize_inliers = true;  // final plain least squares on the accepted links
+  double reinstate_chi2 = 0.0;     // rejected links with chi2 below this at the final solution are
+                                   // taken back [-]; 0 = 3 x the 99.9 % quantile (48.8 / 67.4)
   bool planar = false;             // SE(3) graphs: optimize x, y, yaw only
   int max_iterations = 100;        // per Ceres run [-], >= 1
   double function_tolerance = 1e-10;   // Ceres relative cost change to stop [-], > 0
@@ -62,6 +66,7 @@ struct PoseGraphOptions {
     v("cauchy_scale", cauchy_scale);
     v("outlier_chi2", outlier_chi2);
     v("reoptimize_inliers", reoptimize_inliers);
+    v("reinstate_chi2", reinstate_chi2);
     v("planar", planar);
     v("max_iterations", max_iterations);
     v("function_tolerance", function_tolerance);
