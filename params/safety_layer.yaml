@@ -1,5 +1,10 @@
-# Safety layer between every velocity source and /cmd_vel (monitor_nav::SafetyOptions; method in
-# docs/navigation.md). Every key with its default; lengths in metres, times in seconds.
+# Safety layer between every velocity source and /cmd_vel (the nodelet monitor_nav_ros/
+# SafetyLayerNodelet: its own keys, then monitor_nav::SafetyOptions; method in docs/navigation.md).
+# Every key with its default; lengths in metres, times in seconds.
+rate_hz: 20.0                # /cmd_vel publishing rate [Hz]
+command_timeout_s: 0.5       # cmd_vel_in older than this counts as zero
+localization_timeout_s: 0.0  # localization_ok older than this: lost (0: topic optional)
+base_frame: base_link
 stop_distance_m: 0.10        # stop when an obstacle comes this close to the footprint while braking
 slowdown_distance_m: 0.25    # scale the speed down inside this zone around the footprint
 min_speed_factor: 0.3        # speed factor at the inner edge of the slow-down zone

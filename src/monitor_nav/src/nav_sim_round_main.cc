@@ -97,7 +97,13 @@ int main(int argc, char** argv) {
     }
     monitor_nav::SafetyOptions safety;
     if (!safety_path.empty()) {
-      safety = monitor_common::OptionsFromYamlFile<monitor_nav::SafetyOptions>(safety_path);
+      // params/safety_layer.yaml also holds the nodelet's own keys: drop them.
+      YAML::Node node = monitor_common::LoadYamlFile(safety_path);
+      for (const char* key :
+           {"rate_hz", "command_timeout_s", "localization_timeout_s", "base_frame"}) {
+        if (node.IsMap()) node.remove(key);
+      }
+      safety = monitor_common::OptionsFromYaml<monitor_nav::SafetyOptions>(node, safety_path);
     }
     const monitor_nav::SimRoundResult r =
         monitor_nav::RunSimRound(scenario, route, follower, safety, sim);

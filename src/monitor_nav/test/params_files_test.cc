@@ -12,9 +12,7 @@ namespace {
 
 const std::string kParams = MONITOR_PARAMS_DIR;
 
-TEST(ParamsFilesTest, SafetyLayerYaml) {
-  EXPECT_EQ(monitor_common::CheckParamsFile<SafetyOptions>(kParams + "/safety_layer.yaml"), "");
-}
+// params/safety_layer.yaml (the nodelet's file) is checked in monitor_nav_ros.
 
 TEST(ParamsFilesTest, NavigationYaml) {
   EXPECT_EQ(

@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.10)
+project(monitor_nav_ros)
+find_package(catkin REQUIRED COMPONENTS monitor_common monitor_nav monitor_ros_common roscpp nodelet
+  pluginlib sensor_msgs geometry_msgs std_msgs diagnostic_updater tf2_ros)
+catkin_package(CATKIN_DEPENDS monitor_common monitor_nav monitor_ros_common roscpp nodelet
+  sensor_msgs geometry_msgs std_msgs tf2_ros)
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+add_library(monitor_nav_nodelets src/safety_layer_nodelet.cc)
+target_link_libraries(monitor_nav_nodelets ${catkin_LIBRARIES})
+add_dependencies(monitor_nav_nodelets ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS monitor_nav_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  monitor_add_gtest(monitor_nav_ros_params_test test/params_files_test.cc)
+  target_link_libraries(monitor_nav_ros_params_test ${catkin_LIBRARIES})
+  target_compile_definitions(monitor_nav_ros_params_test PRIVATE
+    MONITOR_PARAMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../params")
+  add_rostest_gtest(safety_layer_rostest test/safety_layer.test test/safety_layer_rostest.cc)
+  target_link_libraries(safety_layer_rostest ${catkin_LIBRARIES})
+endif()
