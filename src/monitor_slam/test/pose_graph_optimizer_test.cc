@@ -194,6 +194,25 @@ TEST(PoseGraphOptimizerTest, TrueLoopsAreKeptBySwitchableConstraints) {
   for (size_t k = 0; k < r.switches.size(); ++k) EXPECT_GT(r.switches[k], 0.5) << k;
 }
 
+TEST(PoseGraphOptimizerTest, BorderlineTrueLoopIsReinstated) {
+  // One true loop closure 0.14 m off (7 sigma): its switch drops below 0.5, but its chi2 at the
+  // solution of the other links (about 60) is far below a false link's, so it is taken back with a
+  // reinstate gate of 100 (and, with no reinstatement, stays rejected).
+  Synthetic2 s = MakeSquareLoop(21);
+  const size_t borderline = s.graph.edges.size() - 3;
+  s.graph.edges[borderline].measurement.x += 0.14;
+  PoseGraphOptions o;
+  o.reinstate_chi2 = 100.0;
+  PoseGraph2 kept = s.graph;
+  const OptimizationResult r = Optimize(o, &kept);
+  EXPECT_TRUE(r.rejected_edges.empty());
+  o.reinstate_chi2 = 1e-9;  // never reinstate: the switch alone rejects it
+  PoseGraph2 dropped = s.graph;
+  const OptimizationResult r2 = Optimize(o, &dropped);
+  EXPECT_EQ(r2.rejected_edges, std::vector<size_t>{borderline});
+  EXPECT_LT(r.final_chi2, r2.final_chi2);  // keeping it gives the lower chi2 over all links
+}
+
 // SE(3): a helix of 40 poses, noisy odometry, loops between turns.
 PoseGraph3 MakeHelix(unsigned seed, bool planar, PoseGraph3* truth) {
   std::mt19937 rng(seed);
