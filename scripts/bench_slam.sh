@@ -32,6 +32,29 @@ if [ -d "$graphs" ]; then
 else
   echo "bench_slam: no $graphs (set MONITOR_DATA): pose-graph comparison skipped"
 fi
+echo "### SE(3) synthetic sphere (1,000 nodes, 1,959 links), default vs plain least squares"
+py=/usr/bin/python3
+$py "$MONITOR_ROOT/src/monitor_slam/scripts/sphere_g2o.py" "$tmp/sphere.g2o" --seed 1
+$py "$MONITOR_ROOT/src/monitor_slam/scripts/sphere_g2o.py" "$tmp/sphere_false.g2o" --seed 1 \
+  --false-links 30
+printf 'robust: none\n' >"$tmp/none.yaml"
+"$bin/pose_graph_optimize" --in "$tmp/sphere.g2o" --out "$tmp/clean_none.g2o" --params "$tmp/none.yaml"
+"$bin/pose_graph_optimize" --in "$tmp/sphere.g2o" --out "$tmp/clean_default.g2o"
+"$bin/pose_graph_optimize" --in "$tmp/sphere_false.g2o" --out "$tmp/false_none.g2o" \
+  --params "$tmp/none.yaml"
+"$bin/pose_graph_optimize" --in "$tmp/sphere_false.g2o" --out "$tmp/false_default.g2o"
+$py - "$tmp" <<'PY'
+import sys
+import numpy as np
+def positions(path):
+    return {int(t[1]): np.array([float(v) for v in t[2:5]])
+            for t in (l.split() for l in open(path)) if t and t[0] == "VERTEX_SE3:QUAT"}
+ref = positions(sys.argv[1] + "/clean_none.g2o")
+for name in ["clean_default", "false_none", "false_default"]:
+    p = positions(sys.argv[1] + "/" + name + ".g2o")
+    rmse = np.sqrt(np.mean([np.sum((p[i] - ref[i]) ** 2) for i in ref]))
+    print("%-14s position RMSE vs plain optimum of the clean graph: %.4f m" % (name, rmse))
+PY
 echo "### loop closure, synthetic corridor"
 "$bin/bench_loop_closure" --keyframes "${BENCH_SLAM_KEYFRAMES:-2000}" --revisits 200
 tum="$MONITOR_DATA/tum_fr1_rpy_first100"
