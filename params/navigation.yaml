@@ -75,3 +75,9 @@ route_follower:
     min_points: 15
     min_extent_m: 0.40
     max_angle_rad: 0.25
+node:                         # the navigation nodelet's ROS side (monitor_nav_ros)
+  rate_hz: 10.0               # control rate [Hz]
+  map_frame: map
+  base_frame: base_link
+  route_file: ""              # inventory route (params/routes/*.yaml); "" = goals only
+  tf_timeout_s: 0.2           # pose older than this: no command

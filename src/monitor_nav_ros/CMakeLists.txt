@@ -1,12 +1,12 @@
 cmake_minimum_required(VERSION 3.10)
 project(monitor_nav_ros)
 find_package(catkin REQUIRED COMPONENTS monitor_common monitor_nav monitor_ros_common roscpp nodelet
-  pluginlib sensor_msgs geometry_msgs std_msgs diagnostic_updater tf2_ros)
+  pluginlib sensor_msgs geometry_msgs std_msgs nav_msgs diagnostic_updater tf2_ros)
 catkin_package(CATKIN_DEPENDS monitor_common monitor_nav monitor_ros_common roscpp nodelet
-  sensor_msgs geometry_msgs std_msgs tf2_ros)
+  sensor_msgs geometry_msgs std_msgs nav_msgs tf2_ros)
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-add_library(monitor_nav_nodelets src/safety_layer_nodelet.cc)
+add_library(monitor_nav_nodelets src/safety_layer_nodelet.cc src/navigation_nodelet.cc)
 target_link_libraries(monitor_nav_nodelets ${catkin_LIBRARIES})
 add_dependencies(monitor_nav_nodelets ${catkin_EXPORTED_TARGETS})
 
@@ -23,4 +23,6 @@ if(CATKIN_ENABLE_TESTING)
     MONITOR_PARAMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../params")
   add_rostest_gtest(safety_layer_rostest test/safety_layer.test test/safety_layer_rostest.cc)
   target_link_libraries(safety_layer_rostest ${catkin_LIBRARIES})
+  add_rostest_gtest(navigation_rostest test/navigation.test test/navigation_rostest.cc)
+  target_link_libraries(navigation_rostest ${catkin_LIBRARIES})
 endif()

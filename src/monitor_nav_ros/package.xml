@@ -4,7 +4,8 @@
   <version>0.1.0</version>
   <description>
     ROS layer of monitor_nav: the safety layer nodelet between every velocity source and /cmd_vel
-    (scan-based slow-down and stop zones, stale scan, lost localization, invalid command).
+    (scan-based slow-down and stop zones, stale scan, lost localization, invalid command) and the
+    navigation nodelet (goals on /map, the inventory route follower).
   </description>
   <maintainer email="dev@monitor-robotics.example">MONITOR developers</maintainer>
   <license>BSD</license>
@@ -18,6 +19,7 @@
   <depend>sensor_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>diagnostic_updater</depend>
   <depend>tf2_ros</depend>
   <test_depend>rostest</test_depend>

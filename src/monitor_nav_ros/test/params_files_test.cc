@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "monitor_common/options.h"
+#include "monitor_nav_ros/navigation_nodelet_options.h"
 #include "monitor_nav_ros/safety_nodelet_options.h"
 
 namespace monitor_nav_ros {
@@ -10,6 +11,12 @@ namespace {
 TEST(ParamsFilesTest, SafetyLayerYaml) {
   EXPECT_EQ(monitor_common::CheckParamsFile<SafetyNodeletOptions>(std::string(MONITOR_PARAMS_DIR) +
                                                                   "/safety_layer.yaml"),
+            "");
+}
+
+TEST(ParamsFilesTest, NavigationYamlNodeSection) {
+  EXPECT_EQ(monitor_common::CheckParamsFile<NavigationNodeOptions>(
+                std::string(MONITOR_PARAMS_DIR) + "/navigation.yaml", "node"),
             "");
 }
 
