@@ -21,6 +21,7 @@
 #include <opencv2/rgbd.hpp>
 
 #include "monitor_common/trajectory.h"
+#include "monitor_vo/odometry_fusion.h"
 #include "monitor_vo/rgbd_odometry.h"
 #include "monitor_vo/trajectory_metrics.h"
 #include "monitor_vo/tum_dataset.h"
@@ -262,6 +263,72 @@ void PrintRow(const char* name, const monitor_common::Trajectory& est,
   std::printf("\n");
 }
 
+// Planar twist (forward speed, yaw rate) between poses `stride` samples apart, stamped at the
+// later pose. The simulated T265 file has pose jitter of millimetres per 5 ms sample (the live
+// topic also carries a twist), so its twist is taken over a longer baseline.
+struct TwistSample {
+  double t_s, speed_m_s, yaw_rate_rad_s;
+};
+std::vector<TwistSample> Twists(const monitor_common::Trajectory& traj, size_t stride) {
+  std::vector<TwistSample> out;
+  for (size_t i = stride; i < traj.size(); i += stride) {
+    const auto& a = traj.poses()[i - stride];
+    const auto& b = traj.poses()[i];
+    const Eigen::Isometry3d d = a.T_world_body.inverse() * b.T_world_body;
+    const double dt = b.t_s - a.t_s;
+    out.push_back(
+        {b.t_s, d.translation().x() / dt, std::atan2(d.linear()(1, 0), d.linear()(0, 0)) / dt});
+  }
+  return out;
+}
+
+Eigen::Isometry3d Planar(double x, double y, double yaw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() << x, y, 0.0;
+  return T;
+}
+
+// Runs the EKF over the simulated T265 and wheel twists and (when given) the visual poses of
+// base_link; returns the fused base_link trajectory, one pose per visual frame time.
+monitor_common::Trajectory RunFusion(const std::vector<TwistSample>& t265,
+                                     const std::vector<TwistSample>& wheels,
+                                     const std::vector<double>& frame_t,
+                                     const std::vector<Eigen::Isometry3d>* T_v_base,
+                                     const std::vector<bool>* valid,
+                                     const std::vector<bool>* new_segment) {
+  struct Event {
+    double t;
+    int kind, index;  // 0 T265, 1 wheels, 2 frame
+    bool operator<(const Event& o) const { return t < o.t || (t == o.t && kind < o.kind); }
+  };
+  std::vector<Event> events;
+  for (size_t i = 0; i < t265.size(); ++i) events.push_back({t265[i].t_s, 0, int(i)});
+  for (size_t i = 0; i < wheels.size(); ++i) events.push_back({wheels[i].t_s, 1, int(i)});
+  for (size_t i = 0; i < frame_t.size(); ++i) events.push_back({frame_t[i], 2, int(i)});
+  std::sort(events.begin(), events.end());
+  monitor_vo::OdometryFusion fusion{monitor_vo::OdometryFusionOptions()};
+  monitor_common::Trajectory out;
+  for (const Event& e : events) {
+    if (e.t < frame_t.front()) continue;
+    if (e.kind == 0) {
+      fusion.AddT265Twist(e.t, t265[e.index].speed_m_s, t265[e.index].yaw_rate_rad_s, 3);
+    } else if (e.kind == 1) {
+      fusion.AddWheelTwist(e.t, wheels[e.index].speed_m_s, wheels[e.index].yaw_rate_rad_s);
+    } else {
+      if (T_v_base && (*valid)[e.index]) {
+        const Eigen::Isometry3d& T = (*T_v_base)[e.index];
+        fusion.AddVisualPose(e.t, T.translation().x(), T.translation().y(),
+                             std::atan2(T.linear()(1, 0), T.linear()(0, 0)),
+                             (*new_segment)[e.index]);
+      }
+      const auto x = fusion.PredictedState(e.t);
+      out.Add(e.t, Planar(x(0), x(1), x(2)));
+    }
+  }
+  return out;
+}
+
 // A sim_export --rgbd run: ours (with and without the T265 prior) and OpenCV against the camera
 // ground truth; the simulated T265 and wheels alone against the base ground truth, same span.
 int BenchSim(const std::string& dir) {
@@ -284,7 +351,7 @@ int BenchSim(const std::string& dir) {
   const auto gt_cam = monitor_common::Trajectory::LoadTum(rgbd + "/groundtruth.txt");
   const auto prior = monitor_common::Trajectory::LoadTum(rgbd + "/t265_prior.txt");
   std::vector<double> t_ours, t_prior, t_cv;
-  std::vector<bool> valid, valid_prior;
+  std::vector<bool> valid, valid_prior, segment_prior;
   int lost = 0, lost_prior = 0, failures = 0;
   const auto ours = RunOurs(frames, camera, &t_ours, &valid, &lost);
   // With the prior: the offline tool's use of it (relative motion between frame times).
@@ -303,6 +370,7 @@ int BenchSim(const std::string& dir) {
       t_prior.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
       with_prior.push_back(r.T_world_cam);
       valid_prior.push_back(r.pose_valid());
+      segment_prior.push_back(r.state == monitor_vo::TrackingState::kInitializing);
       if (!r.pose_valid()) ++lost_prior;
       previous = T;
       have_previous = have;
@@ -323,6 +391,25 @@ int BenchSim(const std::string& dir) {
            Clip(monitor_common::Trajectory::LoadTum(dir + "/t265.txt"), t0, t1), gt_base, 0);
   PrintRow("wheels alone (base_link)",
            Clip(monitor_common::Trajectory::LoadTum(dir + "/wheel_odom.txt"), t0, t1), gt_base, 0);
+  // Fusion (planar EKF) of T265 + wheels, and of T265 + wheels + ours with the prior. The camera
+  // mount comes from the two ground truths (a known calibration).
+  Eigen::Isometry3d gb, gc;
+  gt_base.Interpolate(t0, &gb);
+  gt_cam.Interpolate(t0, &gc);
+  const Eigen::Isometry3d T_base_cam = gb.inverse() * gc;
+  std::vector<double> frame_t;
+  std::vector<Eigen::Isometry3d> T_v_base;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    frame_t.push_back(frames[i].t_s);
+    T_v_base.push_back(T_base_cam * with_prior[i] * T_base_cam.inverse());
+  }
+  const auto t265_twists = Twists(monitor_common::Trajectory::LoadTum(dir + "/t265.txt"), 40);
+  const auto wheel_twists = Twists(monitor_common::Trajectory::LoadTum(dir + "/wheel_odom.txt"), 1);
+  PrintRow("EKF: T265 + wheels",
+           RunFusion(t265_twists, wheel_twists, frame_t, nullptr, nullptr, nullptr), gt_base, 0);
+  PrintRow("EKF: T265 + wheels + ours",
+           RunFusion(t265_twists, wheel_twists, frame_t, &T_v_base, &valid_prior, &segment_prior),
+           gt_base, 0);
   return 0;
 }
 
