@@ -551,6 +551,14 @@ double Amcl::SmoothLogLikelihood(const Eigen::Vector3d& q) const {
   return sum;
 }
 
+Eigen::Vector3d Amcl::ToGridPose(const Eigen::Vector3d& pose_map) const {
+  const Map& m = *map_;
+  const double res = m.grid.resolution_m;
+  const double dx = pose_map.x() - m.grid.origin_x_m, dy = pose_map.y() - m.grid.origin_y_m;
+  return {(m.cos_o * dx + m.sin_o * dy) / res, (-m.sin_o * dx + m.cos_o * dy) / res,
+          pose_map.z() - m.grid.origin_yaw_rad};
+}
+
 Eigen::Vector3d Amcl::RefinePose(const Eigen::Vector3d& pose_map) const {
   const Map& m = *map_;
   const Beams& b = *beams_;
@@ -627,10 +635,22 @@ bool Amcl::ProcessScan(const Eigen::Vector3d& odom_pose, const LaserScan2D& scan
     return false;
   }
   if (d > 0.0 || a > 0.0) MotionUpdate(last_update_odom_, odom_pose);
+  // The previous estimate moved by the odometry: a second start for the refinement, so that a
+  // cluster mean pulled between two modes of a corridor does not make the estimate jump.
+  const Eigen::Vector3d predicted = MapPose(odom_pose);
   SensorUpdate();
   ComputeEstimate();
   if (options_.refine_estimate) {
-    const Eigen::Vector3d refined = RefinePose(estimate_.pose);
+    Eigen::Vector3d refined = RefinePose(estimate_.pose);
+    if (estimate_.valid && predicted.allFinite() &&
+        (predicted.head<2>() - estimate_.pose.head<2>()).norm() < 1.0 &&
+        std::abs(WrapAngle(predicted.z() - estimate_.pose.z())) < 0.5) {
+      const Eigen::Vector3d alternative = RefinePose(predicted);
+      if (SmoothLogLikelihood(ToGridPose(alternative)) >
+          SmoothLogLikelihood(ToGridPose(refined)) + 1e-9) {
+        refined = alternative;
+      }
+    }
     if (refined != estimate_.pose) {
       estimate_.pose = refined;
       ++stats_.refinements;

@@ -133,6 +133,7 @@ class Amcl {
   // Smooth scan log-likelihood and Gauss-Newton refinement of a map pose (grid-frame maths).
   double SmoothLogLikelihood(const Eigen::Vector3d& pose_grid) const;
   Eigen::Vector3d RefinePose(const Eigen::Vector3d& pose_map) const;
+  Eigen::Vector3d ToGridPose(const Eigen::Vector3d& pose_map) const;  // cells, grid-relative yaw
 
   AmclOptions options_;
   MotionNoise noise_;
