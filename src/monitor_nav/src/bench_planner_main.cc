@@ -2,6 +2,8 @@
 // Plans N paths between random free cells at least D metres apart (straight line) on the
 // inflated map (costmap and planner options from the `navigator` section of the params file) and
 // prints the costmap build time and the median and maximum planning times.
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,6 +23,12 @@ int Usage() {
   std::cerr << "usage: bench_planner --map M.yaml [--params navigation.yaml] [--pairs N] "
                "[--min-distance D] [--seed S]\n";
   return 2;
+}
+
+double ThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
@@ -79,7 +87,7 @@ int main(int argc, char** argv) {
     std::mt19937 rng(seed);
     std::uniform_int_distribution<size_t> pick(0, free_cells.size() - 1);
     const monitor_nav::GridPlanner planner(options.planner);
-    std::vector<double> ms;
+    std::vector<double> ms, cpu_ms;
     int ok = 0, attempts = 0;
     double longest = 0.0;
     while (static_cast<int>(ms.size()) < pairs && attempts < 100 * pairs) {
@@ -89,7 +97,9 @@ int main(int argc, char** argv) {
       const Eigen::Vector2d g = map.CellCenter(b.first, b.second);
       if ((s - g).norm() < min_distance) continue;
       t0 = std::chrono::steady_clock::now();
+      const double c0 = ThreadCpuMs();
       const monitor_nav::PlanResult r = planner.Plan(costmap, s, g);
+      cpu_ms.push_back(ThreadCpuMs() - c0);
       ms.push_back(MsSince(t0));
       if (r.status == monitor_nav::PlanStatus::kOk) {
         ++ok;
@@ -97,16 +107,19 @@ int main(int argc, char** argv) {
       }
     }
     if (ms.empty()) throw std::runtime_error("no start/goal pair far enough apart");
-    std::vector<double> sorted = ms;
-    std::sort(sorted.begin(), sorted.end());
-    const double median = sorted.size() % 2
-                              ? sorted[sorted.size() / 2]
-                              : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+    auto median_max = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const size_t n = v.size();
+      const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+      return std::make_pair(median, v.back());
+    };
+    const auto wall = median_max(ms), cpu = median_max(cpu_ms);
     std::printf(
         "bench_planner: map %dx%d cells at %.3f m, costmap %.1f ms, %zu plans (>= %.1f m apart, "
-        "%d found, longest %.1f m): median %.1f ms, max %.1f ms\n",
+        "%d found, longest %.1f m): wall median %.1f ms, max %.1f ms; thread CPU median %.1f ms, "
+        "max %.1f ms\n",
         map.width, map.height, map.resolution_m, costmap_ms, ms.size(), min_distance, ok, longest,
-        median, sorted.back());
+        wall.first, wall.second, cpu.first, cpu.second);
   } catch (const std::exception& e) {
     std::cerr << "bench_planner: " << e.what() << "\n";
     return 1;

@@ -1,6 +1,6 @@
 // nav_sim_round --scenario S.yaml --route R.yaml [--params navigation.yaml]
 //               [--safety safety_layer.yaml] [--rounds N] [--box x,y,size]... [--bias dx,dy]
-//               [--seed S]
+//               [--seed S] [--trace T.csv]
 // Drives the route in the simulator's world (drive mode) with the route follower and the safety
 // layer, boxes placed on the floor that the map does not have, and a localization bias; prints
 // one line: completed, time, contacts, minimum clearance, detours, and the share of the shelf
@@ -18,7 +18,7 @@ namespace {
 int Usage() {
   std::cerr << "usage: nav_sim_round --scenario S.yaml --route R.yaml [--params navigation.yaml] "
                "[--safety safety_layer.yaml] [--rounds N] [--box x,y,size]... [--bias dx,dy] "
-               "[--seed S]\n";
+               "[--seed S] [--trace T.csv]\n";
   return 2;
 }
 
