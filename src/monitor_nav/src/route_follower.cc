@@ -70,6 +70,8 @@ void RouteFollower::SetCurrentVelocity(const VelocityCommand& v) {
 
 void RouteFollower::Start() {
   feedback_ = RouteFeedback();
+  face_estimate_m_.assign(std::max(route_.segment_count(), 1), 0.0);
+  have_face_.assign(std::max(route_.segment_count(), 1), false);
   if (route_.segment_count() == 0) {
     feedback_.state = RouteState::kFailed;
     feedback_.message = "route has no segment";
@@ -84,12 +86,17 @@ void RouteFollower::BeginSegment(int k) {
   const RouteWaypoint& a = route_.segment_start(k);
   segment_.SetPath({a.position_m, route_.segment_end(k).position_m}, route_.speed_m_s);
   segment_.SetCurrentVelocity(current_);
-  segment_.SetLateralOffset(0.0);
+  double offset = 0.0;
+  if (a.shelf_side != ShelfSide::kNone && have_face_[k]) {
+    const double side = a.shelf_side == ShelfSide::kLeft ? 1.0 : -1.0;
+    offset = std::clamp(face_estimate_m_[k] - side * a.standoff_m, -options_.max_offset_m,
+                        options_.max_offset_m);
+  }
+  segment_.SetLateralOffset(offset);
   feedback_.on_shelf = a.shelf_side != ShelfSide::kNone;
-  feedback_.lateral_offset_m = 0.0;
+  feedback_.lateral_offset_m = offset;
   feedback_.message = "round " + std::to_string(feedback_.round + 1) + " segment " +
                       std::to_string(k + 1) + "/" + std::to_string(route_.segment_count());
-  have_face_ = false;
   blocked_since_s_ = -1.0;
 }
 
@@ -104,19 +111,21 @@ void RouteFollower::UpdateShelfOffset(const Pose2d& pose,
   const Eigen::Vector2d n(-t.y(), t.x());
   const double lateral = (pose.position() - a).dot(n);  // robot w.r.t. the route line, left > 0
   const double side = wp.shelf_side == ShelfSide::kLeft ? 1.0 : -1.0;
+  const int k = feedback_.segment;
   if (fit.valid) {
     // Lateral coordinate of the shelf face; the map puts it at side * standoff.
     const double face = lateral + side * fit.distance_m;
     if (std::fabs(face - side * wp.standoff_m) <= options_.shelf_gate_m) {
-      face_estimate_m_ =
-          have_face_ ? face_estimate_m_ + options_.shelf_gain * (face - face_estimate_m_) : face;
-      have_face_ = true;
+      face_estimate_m_[k] =
+          have_face_[k] ? face_estimate_m_[k] + options_.shelf_gain * (face - face_estimate_m_[k])
+                        : face;
+      have_face_[k] = true;
       feedback_.shelf_error_m = fit.distance_m - wp.standoff_m;
     }
   }
-  const double offset = have_face_ ? std::clamp(face_estimate_m_ - side * wp.standoff_m,
-                                                -options_.max_offset_m, options_.max_offset_m)
-                                   : 0.0;
+  const double offset = have_face_[k] ? std::clamp(face_estimate_m_[k] - side * wp.standoff_m,
+                                                   -options_.max_offset_m, options_.max_offset_m)
+                                      : 0.0;
   segment_.SetLateralOffset(offset);
   feedback_.lateral_offset_m = offset;
 }

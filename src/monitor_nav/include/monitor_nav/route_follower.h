@@ -115,8 +115,9 @@ class RouteFollower {
   PathFollower segment_, detour_;
   RouteFeedback feedback_;
   double last_t_s_ = -1.0, blocked_since_s_ = -1.0, stalled_since_s_ = -1.0;
-  double face_estimate_m_ = 0.0;
-  bool have_face_ = false;
+  // Shelf-face estimate per segment, kept across rounds (the next pass starts on it).
+  std::vector<double> face_estimate_m_;
+  std::vector<bool> have_face_;
   VelocityCommand current_, commanded_;
 };
 
