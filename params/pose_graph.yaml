@@ -1,6 +1,6 @@
 # Pose-graph optimization (monitor_slam::PoseGraphOptions; docs/slam.md). Every key, at its default.
 robust: switchable            # "switchable", "cauchy" or "none"
-initial_guess: linear         # SE(2): "linear" (orientations then positions, linear LS) or "file"
+initial_guess: linear         # "linear" (SE(2) orientations then positions, SE(3) chordal) or "file"
 loop_min_id_gap: 2            # links with |to - from| >= this are loop closures [ids]
 switch_prior_sigma: 0.25      # std of the switch prior [-]; switch < 0.5 when link chi2 > 1/sigma^2
 switch_accept_threshold: 0.5  # switches below this reject their link [-], (0, 1)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "monitor_slam/graph_io.h"
+#include "monitor_slam/initialization.h"
 
 namespace monitor_slam {
 namespace {
@@ -274,6 +275,23 @@ TEST(PoseGraphOptimizerTest, Se3GraphWithFalseLoop) {
   EXPECT_LT(r.final_chi2_inliers, 0.1 * r.initial_chi2);
   EXPECT_LT(PositionRmse3(g, truth), 0.5 * odometry_rmse);
   EXPECT_NEAR(r.final_chi2, Chi2(g), 1e-9 * (1 + r.final_chi2));
+}
+
+TEST(InitializationTest, LinearInitializationBeatsDeadReckoning) {
+  PoseGraph3 truth;
+  PoseGraph3 g = MakeHelix(19, false, &truth);
+  const double odometry_rmse = PositionRmse3(g, truth);
+  PoseGraph3 chordal = g;
+  ASSERT_TRUE(LinearInitialization({}, &chordal));
+  EXPECT_LT(PositionRmse3(chordal, truth), 0.5 * odometry_rmse);
+  for (const auto& [id, p] : chordal.nodes) EXPECT_NEAR(p.q.norm(), 1.0, 1e-9);
+  EXPECT_TRUE(chordal.nodes.at(0).t.isApprox(g.nodes.at(0).t));  // gauge node kept
+
+  Synthetic2 s = MakeSquareLoop(23);
+  const double odometry_rmse2 = PositionRmse(s.graph, s.truth);
+  PoseGraph2 lago = s.graph;
+  ASSERT_TRUE(LinearInitialization({}, &lago));
+  EXPECT_LT(PositionRmse(lago, s.truth), 0.5 * odometry_rmse2);
 }
 
 TEST(PoseGraphOptimizerTest, PlanarModeKeepsHeightAndTilt) {

@@ -17,9 +17,10 @@
 // reinstate_chi2 are then taken back (borderline true loops) and the run repeated (<= 3 rounds).
 // Odometry links (consecutive ids) are never switched.
 //
-// Initial guess (SE(2) graphs): "linear" replaces the file's poses by the linear approximation of
-// initialization.h over all links (far better than dead reckoning on large loops), "file" keeps
-// them. SE(3) graphs always start from the file's poses.
+// Initial guess: "linear" replaces the file's poses by the linear approximation of
+// initialization.h (SE(2) orientation-then-position, SE(3) chordal; reweighted against outliers in
+// the robust modes; far better than dead reckoning on large loops), "file" keeps them. Planar mode
+// always starts from the file's poses.
 // Gauge: the graph's FIX nodes are held constant; without any, the node with the lowest id is.
 // planar (SE(3) graphs only): every node keeps its initial z and its initial tilt (roll/pitch) and
 // is optimized over x, y and yaw only (the 3-DoF base of a ground robot); the 6-D link errors and
@@ -38,7 +39,7 @@ namespace monitor_slam {
 
 struct PoseGraphOptions {
   std::string robust = "switchable";     // "switchable", "cauchy" or "none"
-  std::string initial_guess = "linear";  // SE(2): "linear" (initialization.h) or "file"
+  std::string initial_guess = "linear";  // "linear" (initialization.h) or "file"
   int loop_min_id_gap = 2;               // links with |to - from| >= this are loop closures [ids]
   double switch_prior_sigma = 0.25;  // std of the switch prior [-], > 0; at equilibrium a switch
                                      // is below 0.5 when its link chi2 > 1 / sigma^2 (16 here)
