@@ -73,6 +73,11 @@ void Navigator::Finish(NavStatus status, const std::string& message) {
 }
 
 NavStatus Navigator::Replan(const Pose2d& pose) {
+  last_replan_ = ReplanImpl(pose);
+  return last_replan_;
+}
+
+NavStatus Navigator::ReplanImpl(const Pose2d& pose) {
   ++feedback_.replans;
   const PlanResult r = planner_.Plan(*costmap_, pose.position(), goal_.position());
   switch (r.status) {

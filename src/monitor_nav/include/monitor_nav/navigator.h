@@ -6,7 +6,8 @@
 // path ahead is blocked the navigator brakes, replans at once, and if that fails runs the recovery
 // behaviours in order after blocked_wait_s: rotate in place (one turn, the scans clear the
 // costmap), back off backoff_distance_m (when the rear is free), replan; after max_recoveries
-// failed rounds of recovery the goal is aborted as blocked. Not thread-safe.
+// failed rounds of recovery the goal is aborted as blocked (as unreachable when the last replan
+// found no path at all). Not thread-safe.
 #ifndef MONITOR_NAV_NAVIGATOR_H_
 #define MONITOR_NAV_NAVIGATOR_H_
 
@@ -98,7 +99,8 @@ class Navigator {
 
  private:
   enum class Phase { kFollow, kAlign, kRotate, kBackoff };
-  NavStatus Replan(const Pose2d& pose);
+  NavStatus Replan(const Pose2d& pose);  // remembers the result in last_replan_
+  NavStatus ReplanImpl(const Pose2d& pose);
   void Finish(NavStatus status, const std::string& message);
 
   NavigatorOptions options_;
@@ -109,6 +111,7 @@ class Navigator {
   NavFeedback feedback_;
   Pose2d goal_;
   Phase phase_ = Phase::kFollow;
+  NavStatus last_replan_ = NavStatus::kActive;
   double last_t_s_ = -1.0, last_plan_s_ = -1.0, blocked_since_s_ = -1.0;
   double rotated_rad_ = 0.0, last_yaw_ = 0.0;
   Eigen::Vector2d backoff_start_ = Eigen::Vector2d::Zero();
