@@ -6,6 +6,7 @@
 
 #include "monitor_nav/route_follower.h"
 #include "monitor_nav/sim_round.h"
+#include "monitor_sim/motion.h"
 #include "monitor_sim/scenario.h"
 
 namespace monitor_nav {
@@ -100,6 +101,38 @@ TEST(RouteFollowerTest, ValidateNamesNestedKeys) {
   o = RouteFollowerOptions();
   o.costmap.inflation_radius_m = 0.3;
   EXPECT_NE(o.Validate().find("costmap.inflation_radius_m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace monitor_nav
+
+namespace monitor_nav {
+namespace {
+
+// The scan goes stale while the base drives at V (monitor_sim's DriveModel with its acceleration
+// limit): the safety layer's zero command brings it to rest within the stop distance of where it
+// was when the scan timed out.
+TEST(SafetyClosedLoopTest, StaleScanStopsWithinTheStopDistance) {
+  const SafetyOptions options;
+  const SafetyLayer layer(options);
+  monitor_sim::MotionOptions motion;
+  monitor_sim::DriveModel drive(monitor_sim::BaseState(), motion);
+  const std::vector<Eigen::Vector2d> far = {{5.0, 0.0}, {0.0, 5.0}, {0.0, -5.0}};
+  const double period = 0.05, last_scan = 5.0;
+  double stale_at_x = -1.0;
+  for (double t = 0.0; t < 12.0; t += period) {
+    const double age = t < last_scan ? 0.0 : t - last_scan;
+    const SafetyResult r = layer.Filter({0.10, 0.0}, far, age, true);
+    if (r.state == SafetyState::kStoppedScanStale && stale_at_x < 0.0) {
+      stale_at_x = drive.state().x_m;
+      EXPECT_EQ(r.command.v_m_s, 0.0);
+    }
+    drive.SetCommand(r.command.v_m_s, r.command.w_rad_s);
+    for (int k = 0; k < static_cast<int>(period / motion.step_s + 0.5); ++k) drive.Step();
+  }
+  ASSERT_GT(stale_at_x, 0.4);  // it was driving
+  EXPECT_EQ(drive.state().v_m_s, 0.0);
+  EXPECT_LT(drive.state().x_m - stale_at_x, options.stop_distance_m);
 }
 
 }  // namespace
