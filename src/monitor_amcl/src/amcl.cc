@@ -334,13 +334,14 @@ void Amcl::SensorUpdate() {
   }
   // Augmented MCL: average likelihood of the scan under the current (weighted) particle set, per
   // beam (a geometric mean) so that it does not depend on the beam count.
-  std::vector<double> prior(n);
+  // log_weights_ is normalized here, so after adding the scores its log-sum-exp is the log of the
+  // average scan likelihood under the weighted set: one pass serves augmented MCL and the
+  // normalization.
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(scores_[i])) scores_[i] = -std::numeric_limits<double>::infinity();
-    prior[i] = log_weights_[i] + scores_[i];  // log_weights_ is normalized here
     log_weights_[i] += scores_[i];
   }
-  const double log_avg = LogSumExp(prior);
+  const double log_avg = LogSumExp(log_weights_);
   if (std::isfinite(log_avg) && options_.recovery_alpha_slow > 0.0) {
     const double q = model == LaserModel::kCube
                          ? std::exp(log_avg) / (1.0 + nb)
@@ -356,7 +357,7 @@ void Amcl::SensorUpdate() {
       w_fast_ += options_.recovery_alpha_fast * (q - w_fast_);
     }
   }
-  const double total = LogSumExp(log_weights_);
+  const double total = log_avg;
   if (!std::isfinite(total)) {
     ++stats_.degenerate_weights;
     for (size_t i = 0; i < n; ++i) {
@@ -642,9 +643,11 @@ bool Amcl::ProcessScan(const Eigen::Vector3d& odom_pose, const LaserScan2D& scan
   ComputeEstimate();
   if (options_.refine_estimate) {
     Eigen::Vector3d refined = RefinePose(estimate_.pose);
-    if (estimate_.valid && predicted.allFinite() &&
-        (predicted.head<2>() - estimate_.pose.head<2>()).norm() < 1.0 &&
-        std::abs(WrapAngle(predicted.z() - estimate_.pose.z())) < 0.5) {
+    const double apart = (predicted.head<2>() - estimate_.pose.head<2>()).norm();
+    const double turn = std::abs(WrapAngle(predicted.z() - estimate_.pose.z()));
+    // Far apart: another mode (the filter decides); very close: the same start, skip the cost.
+    if (estimate_.valid && predicted.allFinite() && apart < 1.0 && turn < 0.5 &&
+        (apart > 0.05 || turn > 0.02)) {
       const Eigen::Vector3d alternative = RefinePose(predicted);
       if (SmoothLogLikelihood(ToGridPose(alternative)) >
           SmoothLogLikelihood(ToGridPose(refined)) + 1e-9) {
