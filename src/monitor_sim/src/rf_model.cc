@@ -70,6 +70,9 @@ std::string RfOptions::Validate() const {
       .NonNegative("reader_clock_offset_s", reader_clock_offset_s)
       .InRange("reader_clock_drift_ppm", reader_clock_drift_ppm, -1000.0, 1000.0)
       .InRange("max_range_m", max_range_m, 0.5, 100.0)
+      .InRange("diffuse_waves", diffuse_waves, 0, 64)
+      .InRange("diffuse_k_db", diffuse_k_db, -20.0, 40.0)
+      .InRange("diffuse_excess_path_m", diffuse_excess_path_m, 0.0, 50.0)
       .error();
 }
 
@@ -147,6 +150,20 @@ ReaderModel::ReaderModel(const World& world, const RfOptions& options, unsigned 
     tag_static_loss_db_.push_back(loss);
     quiet_until_s_.push_back(-1.0);
   }
+  // Drawn from their own generator so that the other per-tag draws do not depend on it.
+  std::mt19937_64 diffuse(SplitMix(seed + 29));
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (size_t i = 0; i < tags.size(); ++i) {
+    std::vector<DiffuseWave> waves;
+    for (int n = 0; n < options_.diffuse_waves; ++n) {
+      // Isotropic arrival direction.
+      const double cz = 2.0 * u01(diffuse) - 1.0, az = kTwoPi * u01(diffuse);
+      const double sz = std::sqrt(std::max(0.0, 1.0 - cz * cz));
+      waves.push_back({Eigen::Vector3d(sz * std::cos(az), sz * std::sin(az), cz), phase(diffuse),
+                       options_.diffuse_excess_path_m * u01(diffuse)});
+    }
+    diffuse_.push_back(waves);
+  }
 }
 
 Link ReaderModel::ComputeLink(int tag_index, const Eigen::Isometry3d& T_world_antenna,
@@ -173,6 +190,22 @@ Link ReaderModel::ComputeLink(int tag_index, const Eigen::Isometry3d& T_world_an
     g += std::polar(amp, -k * d);
   };
   add_path(p, a, 1.0);
+  if (multipath && !diffuse_[tag_index].empty()) {
+    // Diffuse field: each wave of amplitude sqrt(G_tag_peak / (K N)) lambda / (4 pi d) (its
+    // share of the diffuse power, relative to the direct path at the same distance with peak
+    // gains), weighted by the antenna pattern in the direction it comes from (-arrival), phase
+    // k (arrival . a + d + excess) + phi_n: frozen in space, decorrelating over about lambda/2.
+    const auto& waves = diffuse_[tag_index];
+    const double share = std::pow(10.0, (options_.tag_gain_dbi - options_.diffuse_k_db) / 10.0) /
+                         static_cast<double>(waves.size());
+    const double d = link.distance_m;
+    const double base = std::sqrt(share) * lambda / (4.0 * M_PI * std::max(d, 1e-3));
+    for (const auto& w : waves) {
+      const double theta = std::acos(std::clamp(-boresight.dot(w.arrival), -1.0, 1.0));
+      const double amp = base * std::pow(10.0, AntennaGainDb(options_, theta) / 20.0);
+      g += std::polar(amp, -k * (w.arrival.dot(a - p) + d + w.excess_m) + w.phase_rad);
+    }
+  }
   if (multipath) {
     const double X = scenario.size_x_m, Y = scenario.size_y_m;
     const double gf = -options_.floor_reflection, gw = -options_.wall_reflection;

@@ -32,6 +32,7 @@ RfOptions CleanOptions() {
   o.rssi_noise_db = 0.0;
   o.doppler_noise_hz = 0.0;
   o.singulation_probability = 1.0;
+  o.diffuse_waves = 0;
   return o;
 }
 
@@ -197,6 +198,98 @@ TEST(RfReaderTest, FarOrBackLobeTagsAreNotRead) {
   std::vector<RfRead> reads;
   for (int k = 0; k < 200; ++k) reader.Interrogate(k, pose, &reads);
   EXPECT_TRUE(reads.empty());
+}
+
+// Diffuse multipath: a frozen Rician field around each tag. Floor and walls off, so that the
+// direct path and the diffuse waves are the only terms.
+RfOptions DiffuseOnly(int waves, double k_db) {
+  RfOptions o = CleanOptions();
+  o.floor_reflection = 0.0;
+  o.wall_reflection = 0.0;
+  o.diffuse_waves = waves;
+  o.diffuse_k_db = k_db;
+  return o;
+}
+
+TEST(RfDiffuseTest, OffWithoutWavesAndDeterministic) {
+  const Scenario s = OneTagScenario({5.0, 6.0, 1.0});
+  const World world(s);
+  const ReaderModel none(world, DiffuseOnly(0, 3.0), 1);
+  const ReaderModel a(world, DiffuseOnly(8, 3.0), 1), b(world, DiffuseOnly(8, 3.0), 1);
+  const ReaderModel c(world, DiffuseOnly(8, 3.0), 2);
+  const Eigen::Isometry3d T = AntennaLookingNorth({5.0, 5.0, 1.0});
+  const Link direct = a.ComputeLink(0, T, 866.3e6, false);
+  EXPECT_NEAR(none.ComputeLink(0, T, 866.3e6).tag_power_dbm, direct.tag_power_dbm, 1e-9);
+  EXPECT_DOUBLE_EQ(a.ComputeLink(0, T, 866.3e6).tag_power_dbm,
+                   b.ComputeLink(0, T, 866.3e6).tag_power_dbm);
+  EXPECT_NE(a.ComputeLink(0, T, 866.3e6).tag_power_dbm, direct.tag_power_dbm);
+  EXPECT_NE(a.ComputeLink(0, T, 866.3e6).tag_power_dbm, c.ComputeLink(0, T, 866.3e6).tag_power_dbm);
+}
+
+TEST(RfDiffuseTest, RicianMeanPowerFadesAndSpatialCorrelation) {
+  // Tag at boresight, broadside: the direct path has the peak gains, so the mean power is the
+  // direct power times (1 + share / K), share = the mean antenna pattern over the isotropic
+  // arrival directions. The antenna backs away along its boresight (2 m in 2 cm steps, many
+  // independent fades) for 40 seeds; the diffuse amplitude falls as 1/d like the direct one.
+  const Scenario s = OneTagScenario({5.0, 6.0, 1.0});
+  const World world(s);
+  const double k_db = 0.0;
+  double sum_lin = 0.0, sum_db = 0.0, sum_db2 = 0.0, near_diff = 0.0;
+  int n = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    const ReaderModel r(world, DiffuseOnly(8, k_db), seed);
+    for (int i = 0; i < 100; ++i) {
+      const Eigen::Isometry3d T = AntennaLookingNorth({5.0, 5.0 - 0.02 * i, 1.0});
+      const double p = r.ComputeLink(0, T, 866.3e6).tag_power_dbm;
+      const double rel = p - r.ComputeLink(0, T, 866.3e6, false).tag_power_dbm;
+      sum_lin += std::pow(10.0, rel / 10.0);
+      sum_db += rel;
+      sum_db2 += rel * rel;
+      ++n;
+      // 1 mm further: nearly the same field (correlation length about lambda / 2).
+      const Eigen::Isometry3d T1 = AntennaLookingNorth({5.001, 5.0 - 0.02 * i, 1.0});
+      near_diff += std::abs(r.ComputeLink(0, T1, 866.3e6).tag_power_dbm - p);
+    }
+  }
+  // Mean pattern over the sphere of directions for cos^1.397 (front) and 0.01 (back):
+  // 0.5 * (1 / (q + 1)) + 0.5 * 0.01 = 0.2135 (the front integral of cos^q over a hemisphere).
+  const double q = PatternExponent(105.0);
+  const double share = 0.5 / (q + 1.0) + 0.5 * 0.01;
+  const double mean = sum_lin / n;
+  EXPECT_NEAR(mean, 1.0 + share * std::pow(10.0, -k_db / 10.0), 0.05);
+  const double std_db = std::sqrt(sum_db2 / n - (sum_db / n) * (sum_db / n));
+  EXPECT_GT(std_db, 1.0);         // real fades
+  EXPECT_LT(near_diff / n, 0.1);  // smooth in space
+}
+
+TEST(RfDiffuseTest, FadesChangeAlongTheRouteAndWithTheChannel) {
+  // Along a 1 m pass the diffuse term moves the power by several dB; it differs between the
+  // lowest and highest ETSI channel through the excess path lengths (0..4 m).
+  const Scenario s = OneTagScenario({5.0, 6.0, 1.0});
+  const World world(s);
+  const ReaderModel r(world, DiffuseOnly(8, 0.0), 3);
+  double lo = 1e9, hi = -1e9, chan = 0.0;
+  for (int i = 0; i <= 100; ++i) {
+    const Eigen::Isometry3d T = AntennaLookingNorth({4.5 + 0.01 * i, 5.0, 1.0});
+    const double rel = r.ComputeLink(0, T, 866.3e6).tag_power_dbm -
+                       r.ComputeLink(0, T, 866.3e6, false).tag_power_dbm;
+    lo = std::min(lo, rel);
+    hi = std::max(hi, rel);
+    chan = std::max(chan, std::abs(r.ComputeLink(0, T, 865.7e6).tag_power_dbm -
+                                   r.ComputeLink(0, T, 867.5e6).tag_power_dbm));
+  }
+  EXPECT_GT(hi - lo, 3.0);
+  EXPECT_GT(chan, 0.1);
+}
+
+TEST(RfDiffuseTest, OptionsAreValidated) {
+  RfOptions o;
+  EXPECT_EQ(o.Validate(), "");
+  o.diffuse_waves = -1;
+  EXPECT_NE(o.Validate().find("diffuse_waves"), std::string::npos);
+  o = RfOptions();
+  o.diffuse_excess_path_m = -1.0;
+  EXPECT_NE(o.Validate().find("diffuse_excess_path_m"), std::string::npos);
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ struct RfOptions {
   double polarization_loss_db = 3.0;         // circular antenna to linear tag [dB]
   double tag_sensitivity_dbm = -21.0;        // mean chip read sensitivity [dBm]
   double tag_sensitivity_std_db = 1.0;       // chip-to-chip spread of the sensitivity [dB]
-  double fade_std_db = 3.0;                  // softness of the read threshold (fast fading) [dB]
+  double fade_std_db = 1.5;                  // softness of the read threshold (chip, residual) [dB]
   double reader_sensitivity_dbm = -88.0;     // reader receive sensitivity [dBm]
   double backscatter_loss_db = 5.0;          // tag modulation loss [dB]
   double floor_reflection = 0.45;            // floor amplitude reflection coefficient (sign -)
@@ -73,8 +73,8 @@ struct RfOptions {
   double clothing_loss_db_per_m = 25.0;      // along the direct ray inside a rack of clothes [dB/m]
   double metal_loss_db = 6.0;                // detuning of a tag at the metal rail [dB]
   double metal_near_m = 0.15;                // detuning fades out linearly at this distance [m]
-  double shelf_mount_loss_db = 24.0;         // mean loss of a tag on a product box (detuning) [dB]
-  double clothing_mount_loss_db = 15.0;      // mean loss of a tag on a garment [dB]
+  double shelf_mount_loss_db = 22.0;         // mean loss of a tag on a product box (detuning) [dB]
+  double clothing_mount_loss_db = 14.0;      // mean loss of a tag on a garment [dB]
   double mount_loss_std_db = 2.5;            // tag-to-tag spread of the mounting loss [dB]
   double coupling_loss_db = 0.7;             // per neighbour tag closer than lambda/4 [dB]
   double coupling_max_db = 4.0;              // cap of the coupling loss [dB]
@@ -85,6 +85,13 @@ struct RfOptions {
   double reader_clock_offset_s = 1000.0;     // reader clock at sim time 0 [s]
   double reader_clock_drift_ppm = 15.0;      // reader clock rate error [ppm]
   double max_range_m = 8.0;                  // tags farther are never evaluated [m]
+  // Diffuse multipath (scattering by the products, shelves, garments and racks around each tag,
+  // which the floor/wall image sources do not represent): per tag, `diffuse_waves` plane waves
+  // arriving at the antenna from seeded random directions with random phases and excess path
+  // lengths, a spatially frozen Rician field (fades about lambda/2 apart). 0 waves: off.
+  int diffuse_waves = 8;               // plane waves per tag (0: no diffuse multipath)
+  double diffuse_k_db = 3.0;           // Rician K: direct (boresight, peak dipole) / diffuse [dB]
+  double diffuse_excess_path_m = 4.0;  // scattered paths are 0..this longer than the direct [m]
 
   template <class V>
   void Visit(V& v) {
@@ -125,6 +132,9 @@ struct RfOptions {
     v("reader_clock_offset_s", reader_clock_offset_s);
     v("reader_clock_drift_ppm", reader_clock_drift_ppm);
     v("max_range_m", max_range_m);
+    v("diffuse_waves", diffuse_waves);
+    v("diffuse_k_db", diffuse_k_db);
+    v("diffuse_excess_path_m", diffuse_excess_path_m);
   }
   std::string Validate() const;
 };
@@ -196,9 +206,14 @@ class ReaderModel {
   std::vector<double> phi0_rad_;       // [port - 1][channel]
   std::vector<double> tag_phase_rad_;  // per tag
   std::vector<double> tag_sensitivity_dbm_;
-  std::vector<double> tag_static_loss_db_;
-  std::vector<double> quiet_until_s_;  // session flag: the tag does not answer before this time  //
-                                       // mounting + metal + coupling
+  std::vector<double> tag_static_loss_db_;  // mounting + metal + coupling
+  std::vector<double> quiet_until_s_;  // session flag: the tag does not answer before this time
+  struct DiffuseWave {
+    Eigen::Vector3d arrival;  // unit direction the wave travels at the antenna (world)
+    double phase_rad;         // random phase at the tag
+    double excess_m;          // excess path length over the direct path
+  };
+  std::vector<std::vector<DiffuseWave>> diffuse_;  // per tag
 };
 
 }  // namespace monitor_sim
