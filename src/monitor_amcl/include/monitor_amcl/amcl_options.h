@@ -11,7 +11,7 @@ namespace monitor_amcl {
 
 struct AmclOptions {
   // Filter.
-  int min_particles = 1000;    // KLD lower bound on the particle count
+  int min_particles = 1000;   // KLD lower bound on the particle count
   int max_particles = 5000;   // KLD upper bound (and the count of a global initialization)
   double kld_err = 0.01;      // KLD: maximum error between true and estimated distribution
   double kld_z = 0.99;        // KLD: upper standard normal quantile (used as z, as in ROS)
