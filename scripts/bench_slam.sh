@@ -3,7 +3,8 @@
 #  1. Pose graphs of shared/data (Intel, g2o and TORO): this package's Ceres optimizer against
 #     MRPT's sparse Levenberg-Marquardt in the same process (same chi2 definition, same start),
 #     clean and with 50 (two seeds) and 150 injected false loop closures.
-#  2. Loop closure on a synthetic corridor of 2,000 keyframes (accuracy and time per keyframe).
+#  2. Loop closure on a synthetic corridor of 2,000 keyframes (accuracy and time per keyframe), and
+#     on corridors whose shelves repeat (perceptual aliasing).
 #  3. loop_closure_offline on the real TUM fr1/rpy frames, scored against the motion capture.
 # MONITOR_SLAM_BIN overrides the binaries' folder (e.g. /tmp/monitor_ws_NAME/devel/lib/monitor_slam).
 set -euo pipefail
@@ -57,6 +58,11 @@ for name in ["clean_default", "false_none", "false_default"]:
 PY
 echo "### loop closure, synthetic corridor"
 "$bin/bench_loop_closure" --keyframes "${BENCH_SLAM_KEYFRAMES:-2000}" --revisits 200
+echo "### loop closure, perceptual aliasing: shelves repeating every 20 cells (1,600 px)"
+"$bin/bench_loop_closure" --keyframes 400 --revisits 100 --repeat-period 20 --unique-products 0 \
+  | head -3
+"$bin/bench_loop_closure" --keyframes 400 --revisits 100 --repeat-period 20 --unique-products 1 \
+  | head -3
 tum="$MONITOR_DATA/tum_fr1_rpy_first100"
 if [ -d "$tum" ]; then
   echo "### loop closure, TUM fr1/rpy first 100 frames (real)"

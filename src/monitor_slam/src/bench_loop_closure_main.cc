@@ -1,4 +1,6 @@
-// bench_loop_closure [--keyframes N] [--revisits R]
+// bench_loop_closure [--keyframes N] [--revisits R] [--repeat-period CELLS] [--unique-products 0|1]
+// With --repeat-period the wall repeats (identical shelves: every match to another period is a
+// false loop closure); with --unique-products 1 only the shelf background repeats.
 // 1. Accuracy on a synthetic corridor: N frames along a textured wall (80 px steps), then every
 //    frame of the first half re-visited (perspective warp, gain, noise): recall at 100 % precision
 //    of the accepted loop closures, and precision/recall of the raw best hypothesis per score
@@ -17,20 +19,31 @@
 int main(int argc, char** argv) {
   int n = 2000;
   int revisits = 200;
+  int repeat_period = 0;
+  bool unique_products = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
     if (arg == "--keyframes") {
       n = std::stoi(argv[i + 1]);
     } else if (arg == "--revisits") {
       revisits = std::stoi(argv[i + 1]);
+    } else if (arg == "--repeat-period") {
+      repeat_period = std::stoi(argv[i + 1]);
+    } else if (arg == "--unique-products") {
+      unique_products = std::stoi(argv[i + 1]) != 0;
     } else {
-      std::fprintf(stderr, "usage: bench_loop_closure [--keyframes N] [--revisits R]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_loop_closure [--keyframes N] [--revisits R] [--repeat-period CELLS] "
+          "[--unique-products 0|1]\n");
       return 2;
     }
   }
   monitor_slam::LoopClosureOptions options;
   monitor_slam::LoopClosureDetector detector(options);
   monitor_slam::CorridorOptions corridor;
+  corridor.repeat_period = repeat_period;
+  corridor.unique_products = unique_products;
   const int forward = n - revisits;
   // Revisits: frames start..start+revisits-1 of the first pass.
   const int start = forward / 4;
@@ -64,8 +77,9 @@ int main(int argc, char** argv) {
     }
   }
   std::printf(
-      "synthetic corridor: %d keyframes, %d re-visits (warp <= 20 px, gain +-10 %%, noise 4)\n", n,
-      positives);
+      "synthetic corridor: %d keyframes, %d re-visits (warp <= 20 px, gain +-10 %%, noise 4), "
+      "repeat period %d cells (%s)\n",
+      n, positives, repeat_period, unique_products ? "unique products" : "identical");
   std::printf("accepted: %d true, %d false -> precision %.3f, recall %.3f\n", tp, fp,
               tp + fp ? static_cast<double>(tp) / (tp + fp) : 1.0,
               positives ? static_cast<double>(tp) / positives : 0.0);

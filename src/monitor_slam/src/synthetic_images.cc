@@ -28,11 +28,15 @@ cv::Mat CorridorFrame(const CorridorOptions& o, int offset_px) {
                       cv::Point2d(x0 + bx + block - 1, by + block - 1), cv::Scalar(g), cv::FILLED);
       }
     }
-    for (int s = 0; s < 14; ++s) {
-      const cv::Scalar colour(grey(rng));
-      const cv::Point2d c(x0 + ux(rng), uy(rng));
-      const double a = size(rng), b = size(rng);
-      switch (kind(rng)) {
+    // With unique_products, the shapes ("products") differ per cell even when the background
+    // ("shelf") repeats.
+    std::mt19937 product_rng(o.world_seed * 2246822519u ^ static_cast<uint32_t>(cell) * 69069u);
+    std::mt19937& shape_rng = (o.repeat_period > 0 && o.unique_products) ? product_rng : rng;
+    for (int s = 0; s < o.shapes_per_cell; ++s) {
+      const cv::Scalar colour(grey(shape_rng));
+      const cv::Point2d c(x0 + ux(shape_rng), uy(shape_rng));
+      const double a = size(shape_rng), b = size(shape_rng);
+      switch (kind(shape_rng)) {
         case 0:
           cv::rectangle(image, cv::Point2d(c.x - a / 2, c.y - b / 2),
                         cv::Point2d(c.x + a / 2, c.y + b / 2), colour, cv::FILLED, cv::LINE_AA);

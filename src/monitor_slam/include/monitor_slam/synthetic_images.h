@@ -4,7 +4,8 @@
 // cells `cell_px` wide, each filled with shapes (rectangles, ellipses, lines, grey levels) drawn
 // from a generator seeded by (world_seed, cell index), so any frame is reproducible from its offset
 // alone. With repeat_period > 0 the cells repeat with that period (identical shelves: perceptual
-// aliasing).
+// aliasing); with unique_products too, only the blocky background repeats and the shapes on it
+// differ per cell (the same shelves holding different products).
 #ifndef MONITOR_SLAM_SYNTHETIC_IMAGES_H_
 #define MONITOR_SLAM_SYNTHETIC_IMAGES_H_
 
@@ -19,7 +20,9 @@ struct CorridorOptions {
   int height_px = 480;
   int cell_px = 80;
   uint32_t world_seed = 1;
-  int repeat_period = 0;  // cells; 0 = no repetition
+  int repeat_period = 0;         // cells; 0 = no repetition
+  bool unique_products = false;  // with repeat_period: shapes still differ per cell
+  int shapes_per_cell = 14;
 };
 
 // Grey frame whose left edge is at wall coordinate offset_px.
