@@ -1,4 +1,5 @@
-// bench_vo [--tum DIR] [--open3d DIR] [--params F.yaml] [--camera cam.yaml] [--sim DIR]: our RGB-D
+// bench_vo [--tum DIR] [--open3d DIR] [--params F.yaml] [--camera cam.yaml] [--sim DIR]
+//          [--fusion F.yaml]: our RGB-D
 // odometry and OpenCV contrib's cv::rgbd::RgbdOdometry (frame to frame, default parameters) side by
 // side in one process on the same frames, on one thread (cv::setNumThreads(1)). Prints ATE / RPE
 // (TUM definitions) on the TUM sequence, per-pair relative errors on the Open3D frames, and the
@@ -30,8 +31,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-monitor_vo::RgbdOdometryOptions g_options;  // --params, else the defaults
-monitor_vo::CameraOptions g_camera;         // --camera (TUM sequence only), else TUM fr1
+monitor_vo::RgbdOdometryOptions g_options;   // --params, else the defaults
+monitor_vo::CameraOptions g_camera;          // --camera (TUM sequence only), else TUM fr1
+monitor_vo::OdometryFusionOptions g_fusion;  // --fusion F.yaml (its fusion/ section), else defaults
 
 struct Frame {
   double t_s;
@@ -307,7 +309,7 @@ monitor_common::Trajectory RunFusion(const std::vector<TwistSample>& t265,
   for (size_t i = 0; i < wheels.size(); ++i) events.push_back({wheels[i].t_s, 1, int(i)});
   for (size_t i = 0; i < frame_t.size(); ++i) events.push_back({frame_t[i], 2, int(i)});
   std::sort(events.begin(), events.end());
-  monitor_vo::OdometryFusion fusion{monitor_vo::OdometryFusionOptions()};
+  monitor_vo::OdometryFusion fusion{g_fusion};
   monitor_common::Trajectory out;
   for (const Event& e : events) {
     if (e.t < frame_t.front()) continue;
@@ -419,7 +421,7 @@ int main(int argc, char** argv) {
   const char* env = std::getenv("MONITOR_DATA");
   const std::string data = env ? env : "../shared/data";
   std::string tum = data + "/tum_fr1_rpy_first100", open3d = data + "/open3d_rgbd", params, camera,
-              sim;
+              sim, fusion;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     if (key == "--tum") {
@@ -432,15 +434,22 @@ int main(int argc, char** argv) {
       camera = argv[i + 1];
     } else if (key == "--sim") {
       sim = argv[i + 1];
+    } else if (key == "--fusion") {
+      fusion = argv[i + 1];
     } else {
       std::cerr << "bench_vo: unknown argument '" << key << "' (usage: bench_vo [--tum DIR] "
-                << "[--open3d DIR] [--params F.yaml] [--camera cam.yaml] [--sim DIR])\n";
+                << "[--open3d DIR] [--params F.yaml] [--camera cam.yaml] [--sim DIR] [--fusion "
+                   "F.yaml])\n";
       return 2;
     }
   }
   cv::setNumThreads(1);
   try {
     if (!camera.empty()) g_camera = monitor_vo::LoadCameraYaml(camera);
+    if (!fusion.empty()) {
+      g_fusion =
+          monitor_common::OptionsFromYamlFile<monitor_vo::OdometryFusionOptions>(fusion, "fusion");
+    }
     if (!params.empty()) {
       g_options = monitor_common::OptionsFromYamlFile<monitor_vo::RgbdOdometryOptions>(params);
     }
