@@ -245,10 +245,14 @@ class AmclNodelet : public nodelet::Nodelet {
     const int64_t rejected = amcl_->stats().rejected_scans;
     const bool updated = amcl_->ProcessScan(odom, laser);
     if (amcl_->stats().rejected_scans > rejected) {
+      size_t in_range = 0;
+      for (float r : scan->ranges) in_range += r >= scan->range_min && r < scan->range_max;
       NODELET_WARN_THROTTLE(5.0,
-                            "amcl: scan rejected (no usable range, or angle_increment %g "
-                            "inconsistent with %zu ranges)",
-                            scan->angle_increment, scan->ranges.size());
+                            "amcl: scan rejected: %zu of %zu ranges in [%g, %g), angle_increment "
+                            "%g (%ld rejected)",
+                            in_range, scan->ranges.size(), scan->range_min, scan->range_max,
+                            scan->angle_increment,
+                            static_cast<long>(amcl_->stats().rejected_scans));
     }
     if (updated) PublishEstimate(scan->header.stamp);
     if (options_.tf_broadcast && have_estimate_) {
