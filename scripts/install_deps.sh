@@ -22,7 +22,7 @@ PACKAGES=(
   # libraries
   libpcl-dev liboctomap-dev libopencv-dev libopencv-contrib-dev libeigen3-dev libceres-dev
   libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev libsqlite3-dev
-  nlohmann-json3-dev libcurl4-openssl-dev
+  nlohmann-json3-dev libcurl4-openssl-dev zlib1g-dev
   libmrpt-dev libmrpt-opengl-dev libmrpt-slam-dev libmrpt-graphslam-dev mrpt-apps
   # python for monitor_eval
   python3-numpy python3-matplotlib python3-yaml python3-scipy
