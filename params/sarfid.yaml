@@ -6,11 +6,13 @@ solver:
   rssi_window_db:              10.0         # reads weaker than the tag's 90th-percentile RSSI by more: not used [dB]
   min_positions:               6            # fewer distinct antenna positions: insufficient
   min_aperture_m:              0.15         # largest aperture extent below this: insufficient [m]
+  phase_center_offset_m:       0.0          # antenna phase centre moved along the boresight [m]
   channel_tolerance_hz:        1000.0       # frequencies closer than this are one channel [Hz]
   merge_distance_m:            0.005        # repeated reads closer than this are merged [m]
   outlier_phase_rad:           0.6          # reads this far from their merged group's mean phase are dropped [rad]
   rssi_weighting:              true         # weight positions by received amplitude (linear)
   rssi_weight_floor:           0.1          # minimum relative amplitude weight, 0..1
+  max_aspect_deg:              180.0        # samples seeing a candidate further off boresight: unused [deg]
   max_range_m:                 3.0          # maximum read range [m]
   beam_half_angle_deg:         52.5         # half of the antenna HPBW (105 deg) [deg]
   beam_margin_deg:             30.0         # cone widened by this: tags are read outside the HPBW [deg]

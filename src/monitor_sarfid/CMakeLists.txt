@@ -26,7 +26,10 @@ target_link_libraries(monitor_sarfid PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen ya
 add_executable(sarfid_offline src/sarfid_offline_main.cc)
 target_link_libraries(sarfid_offline monitor_sarfid)
 
-install(TARGETS monitor_sarfid sarfid_offline
+add_executable(sarfid_bench src/sarfid_bench_main.cc)
+target_link_libraries(sarfid_bench monitor_sarfid)
+
+install(TARGETS monitor_sarfid sarfid_offline sarfid_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

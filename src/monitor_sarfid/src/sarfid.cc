@@ -77,10 +77,12 @@ std::string SolverOptions::Validate() const {
       .NonNegative("rssi_window_db", rssi_window_db)
       .That(min_positions >= 2, "min_positions", "must be >= 2")
       .NonNegative("min_aperture_m", min_aperture_m)
+      .InRange("phase_center_offset_m", phase_center_offset_m, -0.5, 0.5)
       .NonNegative("channel_tolerance_hz", channel_tolerance_hz)
       .NonNegative("merge_distance_m", merge_distance_m)
       .InRange("outlier_phase_rad", outlier_phase_rad, 1e-3, kPi)
       .InRange("rssi_weight_floor", rssi_weight_floor, 0.0, 1.0)
+      .InRange("max_aspect_deg", max_aspect_deg, 1.0, 180.0)
       .Positive("max_range_m", max_range_m)
       .InRange("beam_half_angle_deg", beam_half_angle_deg, 1.0, 180.0)
       .InRange("beam_margin_deg", beam_margin_deg, 0.0, 180.0)
@@ -138,7 +140,9 @@ Eigen::Vector3d Aperture(const std::vector<Observation>& observations) {
 
 MatchingFunction::MatchingFunction(const std::vector<Observation>& observations,
                                    const SolverOptions& options, bool raw)
-    : power_(options.combine == "power" && !raw) {
+    : power_(options.combine == "power" && !raw),
+      aspect_cut_(!raw && options.max_aspect_deg < 180.0),
+      cos_aspect_(std::cos(options.max_aspect_deg * kPi / 180.0)) {
   const std::map<double, int> channel = ChannelIds(observations, options.channel_tolerance_hz);
   std::vector<int> order(observations.size());
   std::iota(order.begin(), order.end(), 0);
@@ -219,6 +223,9 @@ MatchingFunction::MatchingFunction(const std::vector<Observation>& observations,
         wn0_.push_back(w_den);
         positions_.push_back(p);
         boresights_.push_back(observations[order[g]].boresight_world);
+        bx_.push_back(boresights_.back().x());
+        by_.push_back(boresights_.back().y());
+        bz_.push_back(boresights_.back().z());
       }
       g = ge;
     }
@@ -241,6 +248,9 @@ MatchingFunction::MatchingFunction(const std::vector<Observation>& observations,
       cc_.push_back(c0_[k]);
       cs_.push_back(s0_[k]);
       cw_.push_back(wn0_[k]);
+      cbx_.push_back(bx_[k]);
+      cby_.push_back(by_[k]);
+      cbz_.push_back(bz_[k]);
     }
   }
   cseq_begin_.push_back(static_cast<int>(cx_.size()));
@@ -248,7 +258,8 @@ MatchingFunction::MatchingFunction(const std::vector<Observation>& observations,
 
 double MatchingFunction::EvaluateImpl(const Eigen::Vector3d& p, const std::vector<int>& begin,
                                       const double* x, const double* y, const double* z,
-                                      const double* c, const double* s, const double* wn) const {
+                                      const double* c, const double* s, const double* wn,
+                                      const double* bx, const double* by, const double* bz) const {
   double total = 0.0, weight = 0.0;
   const double px = p.x(), py = p.y(), pz = p.z();
   for (size_t q = 0; q + 1 < begin.size(); ++q) {
@@ -257,11 +268,14 @@ double MatchingFunction::EvaluateImpl(const Eigen::Vector3d& p, const std::vecto
     for (int i = begin[q]; i < begin[q + 1]; ++i) {
       const double dx = px - x[i], dy = py - y[i], dz = pz - z[i];
       const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      w += wn[i];
+      // Aspect cut: a sample seeing the candidate further off boresight than max_aspect_deg adds
+      // nothing but still counts in the normalization (so cutting samples never helps a candidate).
+      if (aspect_cut_ && dx * bx[i] + dy * by[i] + dz * bz[i] < cos_aspect_ * d) continue;
       double sn, cs;
       FastSinCos(k * d, &sn, &cs);
       re += c[i] * cs + s[i] * sn;
       im += s[i] * cs - c[i] * sn;
-      w += wn[i];
     }
     if (w <= 0.0) continue;
     const double mag = std::sqrt(re * re + im * im);
@@ -274,15 +288,15 @@ double MatchingFunction::EvaluateImpl(const Eigen::Vector3d& p, const std::vecto
 double MatchingFunction::Evaluate(const Eigen::Vector3d& p_world, bool coarse) const {
   if (coarse) {
     return EvaluateImpl(p_world, cseq_begin_, cx_.data(), cy_.data(), cz_.data(), cc_.data(),
-                        cs_.data(), cw_.data());
+                        cs_.data(), cw_.data(), cbx_.data(), cby_.data(), cbz_.data());
   }
   return EvaluateImpl(p_world, seq_begin_, x_.data(), y_.data(), z_.data(), c_.data(), s_.data(),
-                      wn_.data());
+                      wn_.data(), bx_.data(), by_.data(), bz_.data());
 }
 
 double MatchingFunction::EvaluateUnweighted(const Eigen::Vector3d& p_world) const {
   return EvaluateImpl(p_world, seq_begin_, x_.data(), y_.data(), z_.data(), c0_.data(), s0_.data(),
-                      wn0_.data());
+                      wn0_.data(), bx_.data(), by_.data(), bz_.data());
 }
 
 void MatchingFunction::Reweight(const Eigen::Vector3d& p, double scale_rad) {
@@ -546,8 +560,10 @@ std::vector<Observation> StrongReads(const std::vector<Observation>& observation
 
 TagEstimate SolveTag(const std::vector<Observation>& all_observations, const SolverOptions& options,
                      const std::optional<Box>& volume) {
-  const std::vector<Observation> observations =
-      StrongReads(all_observations, options.rssi_window_db);
+  std::vector<Observation> observations = StrongReads(all_observations, options.rssi_window_db);
+  // A calibrated phase centre (docs/sarfid.md): every pose moved along its boresight.
+  for (auto& o : observations)
+    o.p_world_antenna += options.phase_center_offset_m * o.boresight_world;
   TagEstimate est = Describe(observations);
   if (options.method == "hologram") {
     if (!volume) return Insufficient(est, "hologram needs a volume box");

@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "sarfid_offline: " << tags.size() << " tags (" << n_ok << " ok, " << n_ambiguous
               << " ambiguous, " << n_insufficient << " insufficient" << ReasonList(reasons)
-              << ") from " << counts.Summary()
-              << " -> " << out_path << " in " << seconds << " s" << std::endl;
+              << ") from " << counts.Summary() << " -> " << out_path << " in " << seconds << " s"
+              << std::endl;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "sarfid_offline: " << e.what() << std::endl;

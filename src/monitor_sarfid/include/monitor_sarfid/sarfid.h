@@ -34,12 +34,14 @@ struct SolverOptions {
       10.0;               // reads weaker than the tag's 90th-percentile RSSI by more: not used [dB]
   int min_positions = 6;  // fewer distinct antenna positions: insufficient
   double min_aperture_m = 0.15;          // largest aperture extent below this: insufficient [m]
+  double phase_center_offset_m = 0.0;    // antenna phase centre moved along the boresight [m]
   double channel_tolerance_hz = 1000.0;  // frequencies closer than this are one channel [Hz]
   double merge_distance_m = 0.005;       // repeated reads closer than this are merged [m]
   double outlier_phase_rad =
       0.6;  // reads this far from their merged group's mean phase are dropped [rad]
   bool rssi_weighting = true;      // weight positions by received amplitude (linear)
   double rssi_weight_floor = 0.1;  // minimum relative amplitude weight, 0..1
+  double max_aspect_deg = 180.0;   // samples seeing a candidate further off boresight: unused [deg]
   // Feasible volume (when no --volume box is given, and always as a beam/range test).
   double max_range_m = 3.0;           // maximum read range [m]
   double beam_half_angle_deg = 52.5;  // half of the antenna HPBW (105 deg) [deg]
@@ -80,11 +82,13 @@ struct SolverOptions {
     v("rssi_window_db", rssi_window_db);
     v("min_positions", min_positions);
     v("min_aperture_m", min_aperture_m);
+    v("phase_center_offset_m", phase_center_offset_m);
     v("channel_tolerance_hz", channel_tolerance_hz);
     v("merge_distance_m", merge_distance_m);
     v("outlier_phase_rad", outlier_phase_rad);
     v("rssi_weighting", rssi_weighting);
     v("rssi_weight_floor", rssi_weight_floor);
+    v("max_aspect_deg", max_aspect_deg);
     v("max_range_m", max_range_m);
     v("beam_half_angle_deg", beam_half_angle_deg);
     v("beam_margin_deg", beam_margin_deg);
@@ -182,8 +186,11 @@ class MatchingFunction {
  private:
   double EvaluateImpl(const Eigen::Vector3d& p, const std::vector<int>& begin, const double* x,
                       const double* y, const double* z, const double* c, const double* s,
-                      const double* wn) const;
+                      const double* wn, const double* bx, const double* by, const double* bz) const;
   bool power_ = false;
+  bool aspect_cut_ = false;
+  double cos_aspect_ = -1.0;
+  std::vector<double> bx_, by_, bz_, cbx_, cby_, cbz_;  // boresights of the samples
   std::vector<int> seq_begin_;  // sample range of sequence i: [begin[i], begin[i+1])
   std::vector<double> seq_k_;   // 4 pi f / c per sequence [rad/m]
   // Samples (structure of arrays): position, weighted phasor (c, s) and normalization weight wn;
