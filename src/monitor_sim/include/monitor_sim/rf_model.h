@@ -9,8 +9,8 @@
 // probability `singulation_probability`, at most `max_reads_per_interrogation` reads (the link
 // rate limit), spread evenly over the interrogation time.
 //
-// Link budget per tag and antenna (one-way complex channel g, summed over paths p: the direct path
-// and image sources in the floor and the four room walls):
+// Link budget per tag and antenna (one-way complex channel g, summed over paths p: the direct path,
+// image sources in the floor and the four room walls, and the tag's diffuse field, see RfOptions):
 //   g     = sum_p Gamma_p sqrt(G_ant(theta_p) G_tag(psi_p)) lambda / (4 pi d_p) exp(-j 2 pi d_p /
 //   lambda) P_tag = P_tx - L_cable + 20 log10|g| - L_pol - L_path - L_mount      (power reaching
 //   the chip) P_rx  = P_tx - 2 L_cable + 40 log10|g| - 2 L_pol - 2 L_path - L_mount - L_backscatter
