@@ -328,6 +328,12 @@ monitor_common::Trajectory RunFusion(const std::vector<TwistSample>& t265,
       out.Add(e.t, Planar(x(0), x(1), x(2)));
     }
   }
+  const auto& c = fusion.counters();
+  std::printf(
+      "  (EKF counters: T265 used %d gated %d, wheels used %d gated %d, visual used %d "
+      "gated %d segments %d)\n",
+      c.t265_used, c.t265_gated, c.wheel_used, c.wheel_gated, c.visual_used, c.visual_gated,
+      c.visual_segments);
   return out;
 }
 
