@@ -44,8 +44,8 @@ rf:
   clothing_loss_db_per_m: 25.0    # direct ray inside a rack of clothes [dB/m]
   metal_loss_db: 6.0              # detuning at the metal rail [dB]
   metal_near_m: 0.15              # detuning fades out at this distance from the rail [m]
-  shelf_mount_loss_db: 21.0       # mean loss of a tag on a product box (calibrated) [dB]
-  clothing_mount_loss_db: 13.0    # mean loss of a tag on a garment [dB]
+  shelf_mount_loss_db: 20.5       # mean loss of a tag on a product box (calibrated) [dB]
+  clothing_mount_loss_db: 12.5    # mean loss of a tag on a garment [dB]
   mount_loss_std_db: 2.5          # tag-to-tag spread of the mounting loss [dB]
   coupling_loss_db: 0.7           # per neighbour tag closer than lambda/4 [dB]
   coupling_max_db: 4.0            # cap of the coupling loss [dB]
@@ -57,7 +57,7 @@ rf:
   reader_clock_drift_ppm: 15.0    # reader clock rate error [ppm]
   max_range_m: 8.0                # tags farther are never evaluated [m]
   diffuse_waves: 8                # diffuse multipath: plane waves per tag (0: off)
-  diffuse_k_db: 6.0               # Rician K: direct (boresight, peak dipole) / diffuse power [dB]
+  diffuse_k_db: 8.0               # Rician K: direct (boresight, peak dipole) / diffuse power [dB]
   diffuse_excess_path_m: 4.0      # scattered paths are 0..this longer than the direct one [m]
 t265:
   rate_hz: 200.0                  # [Hz]

@@ -73,8 +73,8 @@ struct RfOptions {
   double clothing_loss_db_per_m = 25.0;      // along the direct ray inside a rack of clothes [dB/m]
   double metal_loss_db = 6.0;                // detuning of a tag at the metal rail [dB]
   double metal_near_m = 0.15;                // detuning fades out linearly at this distance [m]
-  double shelf_mount_loss_db = 21.0;         // mean loss of a tag on a product box (detuning) [dB]
-  double clothing_mount_loss_db = 13.0;      // mean loss of a tag on a garment [dB]
+  double shelf_mount_loss_db = 20.5;         // mean loss of a tag on a product box (detuning) [dB]
+  double clothing_mount_loss_db = 12.5;      // mean loss of a tag on a garment [dB]
   double mount_loss_std_db = 2.5;            // tag-to-tag spread of the mounting loss [dB]
   double coupling_loss_db = 0.7;             // per neighbour tag closer than lambda/4 [dB]
   double coupling_max_db = 4.0;              // cap of the coupling loss [dB]
@@ -90,7 +90,7 @@ struct RfOptions {
   // arriving at the antenna from seeded random directions with random phases and excess path
   // lengths, a spatially frozen Rician field (fades about lambda/2 apart). 0 waves: off.
   int diffuse_waves = 8;               // plane waves per tag (0: no diffuse multipath)
-  double diffuse_k_db = 6.0;           // Rician K: direct (boresight, peak dipole) / diffuse [dB]
+  double diffuse_k_db = 8.0;           // Rician K: direct (boresight, peak dipole) / diffuse [dB]
   double diffuse_excess_path_m = 4.0;  // scattered paths are 0..this longer than the direct [m]
 
   template <class V>
