@@ -12,4 +12,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target(unittest monitor_bringup unittest-monitor_bringup.xml
     COMMAND "PYENV_VERSION=system MPLBACKEND=Agg /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../monitor_eval/test/run_unittests.py --dir ${CMAKE_CURRENT_SOURCE_DIR}/test --suite monitor_bringup --xml ${_xml}"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # System rostest of the live stack on the simulator (the file lives in the repo's test/ folder).
+  find_package(rostest REQUIRED)
+  add_rostest(../../test/sim_inventory_round.test)
 endif()

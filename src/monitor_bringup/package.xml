@@ -13,4 +13,12 @@
   <exec_depend>monitor_sim</exec_depend>
   <exec_depend>monitor_amcl</exec_depend>
   <exec_depend>monitor_sarfid</exec_depend>
+  <exec_depend>monitor_sim_ros</exec_depend>
+  <exec_depend>monitor_vo_ros</exec_depend>
+  <exec_depend>monitor_map_ros</exec_depend>
+  <exec_depend>monitor_amcl_ros</exec_depend>
+  <exec_depend>monitor_description</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>monitor_msgs</test_depend>
 </package>

@@ -30,7 +30,9 @@ class PipelineError(Exception):
 class Paths:
     def __init__(self, root):
         self.root = root
-        self.devel_lib = os.path.join(root, 'catkin_ws', 'devel', 'lib')
+        # MONITOR_DEVEL_LIB: another workspace's devel/lib (a developer's private workspace).
+        self.devel_lib = os.environ.get('MONITOR_DEVEL_LIB') or os.path.join(root, 'catkin_ws',
+                                                                             'devel', 'lib')
         self.params = os.path.join(root, 'params')
         self.src = os.path.join(root, 'src')
 
