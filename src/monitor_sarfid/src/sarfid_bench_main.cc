@@ -4,9 +4,10 @@
 //       AdaRF real data (DIR/<experiment>/{R,P}.csv from scripts/adarf_to_sarfid.py): 2D errors of
 //       SARFID uncalibrated, SARFID with the phase-centre offset calibrated on the other day
 //       (181218 <-> 181219), and the plain per-channel hologram baseline, side by side.
-//   sarfid_bench speed [--tags N] [--params F.yaml]
-//       synthetic robot reads: time per tag, ratio and agreement against an exhaustive 1 cm grid,
-//       a 210-tag round.
+//   sarfid_bench speed [--tags N] [--exhaustive N] [--params F.yaml]
+//       synthetic robot reads: time per tag, ratio and agreement against an exhaustive 1 cm grid
+//       over the same feasible volume (on the first --exhaustive tags, default 5: it is slow), a
+//       210-tag round.
 //   sarfid_bench paper
 //       the paper's single tag at (-1.24, -0.88, 1.35) m, fixed vs rotating antennas.
 #include <algorithm>
@@ -194,7 +195,7 @@ SolverOptions BenchOptions(SolverOptions o) {
   return o;
 }
 
-int Speed(int n_tags, const SarfidOptions& options) {
+int Speed(int n_tags, int n_exhaustive, const SarfidOptions& options) {
   const monitor_sarfid::SyntheticPass pass = BenchPass();
   const SolverOptions o = BenchOptions(options.solver);
   std::mt19937 rng(2024);
@@ -224,6 +225,7 @@ int Speed(int n_tags, const SarfidOptions& options) {
     const TagEstimate t = monitor_sarfid::SolveTag(c.reads, o);
     times.push_back(Seconds(start));
     errors.push_back((t.p_world - c.p).norm());
+    if (compared >= n_exhaustive) continue;
     // Exhaustive 1 cm grid over the same feasible volume, same matching function.
     start = Clock::now();
     const std::vector<Observation> strong = monitor_sarfid::StrongReads(c.reads, o.rssi_window_db);
@@ -282,7 +284,7 @@ int Paper() {
 
 int Usage() {
   std::cerr << "usage: sarfid_bench real --gt GT.csv --conv DIR [--params F.yaml] [--verbose 1]\n"
-               "       sarfid_bench speed [--tags N] [--params F.yaml]\n"
+               "       sarfid_bench speed [--tags N] [--exhaustive N] [--params F.yaml]\n"
                "       sarfid_bench paper\n";
   return 2;
 }
@@ -307,8 +309,10 @@ int main(int argc, char** argv) {
       return Real(args["--gt"], args["--conv"], options,
                   args.count("--verbose") && args["--verbose"] == "1");
     }
-    if (mode == "speed")
-      return Speed(args.count("--tags") ? std::stoi(args["--tags"]) : 100, options);
+    if (mode == "speed") {
+      return Speed(args.count("--tags") ? std::stoi(args["--tags"]) : 100,
+                   args.count("--exhaustive") ? std::stoi(args["--exhaustive"]) : 5, options);
+    }
     if (mode == "paper") return Paper();
     return Usage();
   } catch (const std::exception& e) {
