@@ -67,7 +67,7 @@ class InventoryRoundSystemTest(unittest.TestCase):
         errors = []
         for epc, p in gt.items():
             r = est[epc]
-            if r[col['status']] != 'ok':
+            if r[col['status']] == 'insufficient':  # ok or ambiguous: a position was estimated
                 continue
             e = [float(r[col[k]]) - v for k, v in zip('xyz', p)]
             errors.append(sum(x * x for x in e) ** 0.5)

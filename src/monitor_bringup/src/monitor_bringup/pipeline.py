@@ -173,5 +173,5 @@ def report(paths, run_dir, out_dir, run2=None, labels=None):
     if labels:
         cmd += ['--labels', labels]
     runner = Runner(os.path.join(run_dir, 'pipeline.log'))
-    runner.stage = 4
+    runner.stage = 6
     return runner.run('report', cmd)
