@@ -12,7 +12,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target(unittest monitor_bringup unittest-monitor_bringup.xml
     COMMAND "PYENV_VERSION=system MPLBACKEND=Agg /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../monitor_eval/test/run_unittests.py --dir ${CMAKE_CURRENT_SOURCE_DIR}/test --suite monitor_bringup --xml ${_xml}"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  # System rostest of the live stack on the simulator (the file lives in the repo's test/ folder).
+  # System rostest of the live stack on the simulator: test/sim_inventory_round.test links to the
+  # repo's test/ folder, where the system tests live.
   find_package(rostest REQUIRED)
-  add_rostest(../../test/sim_inventory_round.test)
+  add_rostest(test/sim_inventory_round.test)
 endif()
