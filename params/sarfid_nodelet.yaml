@@ -1,0 +1,55 @@
+# SARFID nodelet (monitor_sarfid_ros/SarfidNodelet): every key with its default; see
+# docs/sarfid_ros.md. The solver and incremental sections are the core's (params/sarfid.yaml).
+map_frame:                     map          # frame of the antenna poses and of the estimates
+tf_wait_s:                     1.0          # a read waits this long for its antenna pose on tf [s]
+max_pending_reads:             20000        # reads waiting for tf beyond this: oldest dropped
+tf_cache_s:                    30.0         # tf buffer length [s]
+tick_period_s:                 0.2          # period of tf retries, burst checks and publishing [s]
+publish_period_s:              1.0          # estimates republished at least this often [s]
+inventory_file:                ""           # T.csv written on shutdown and ~save_inventory ("": none)
+volume:                        ""           # fixed search box "xmin,xmax,ymin,ymax,zmin,zmax" ("": auto)
+min_marker_size_m:             0.02         # marker spheres are at least this wide [m]
+solver:
+  method:                      sarfid       # sarfid | hologram (the plain per-channel baseline)
+  min_reads:                   12           # fewer reads of a tag (after the RSSI window): status insufficient
+  rssi_window_db:              10.0         # reads weaker than the tag's 90th-percentile RSSI by more: not used [dB]
+  min_positions:               6            # fewer distinct antenna positions: insufficient
+  min_aperture_m:              0.15         # largest aperture extent below this: insufficient [m]
+  phase_center_offset_m:       0.0          # antenna phase centre moved along the boresight [m]
+  channel_tolerance_hz:        1000.0       # frequencies closer than this are one channel [Hz]
+  merge_distance_m:            0.005        # repeated reads closer than this are merged [m]
+  outlier_phase_rad:           0.6          # reads this far from their merged group's mean phase are dropped [rad]
+  rssi_weighting:              true         # weight positions by received amplitude (linear)
+  rssi_weight_floor:           0.1          # minimum relative amplitude weight, 0..1
+  max_aspect_deg:              180.0        # samples seeing a candidate further off boresight: unused [deg]
+  max_range_m:                 3.0          # maximum read range [m]
+  beam_half_angle_deg:         52.5         # half of the antenna HPBW (105 deg) [deg]
+  beam_margin_deg:             30.0         # cone widened by this: tags are read outside the HPBW [deg]
+  feasible_fraction:           0.7          # a cell is feasible in the widened beam and range of this fraction of positions
+  feasibility_step_m:          0.2          # blocks tested for feasibility before the coarse grid [m]
+  coarse_step_m:               0.04         # coarse grid step [m] (enlarged to respect max_coarse_cells)
+  max_coarse_cells:            60000        # upper bound on the number of coarse cells evaluated
+  coarse_max_samples:          200          # samples used on the coarse grid (evenly subsampled)
+  pso_seeds:                   12           # best separated coarse cells, one sub-swarm each
+  pso_particles:               4            # particles per sub-swarm
+  pso_iterations:              10           # PSO iterations
+  pso_inertia:                 0.6          # velocity inertia
+  pso_cognitive:               1.5          # pull towards the particle's best
+  pso_social:                  1.5          # pull towards the sub-swarm's best
+  seed:                        42           # RNG seed (the result is deterministic for a seed)
+  refine_step_m:               0.01         # initial step of the pattern-search refinement [m]
+  refine_min_step_m:           0.0005       # refinement stops below this step [m]
+  robust_iterations:           2            # IRLS passes re-weighting samples by their phase residual
+  robust_scale_rad:            0.5          # Cauchy scale of the residual weights [rad]
+  combine:                     magnitude    # magnitude | power: how sequence NCCs are summed
+  hessian_step_m:              0.005        # finite-difference step of the peak curvature [m]
+  min_phase_std_rad:           0.05         # floor of the phase noise used for the covariance [rad]
+  ambiguous_sigma_m:           0.15         # any axis sigma above this: status ambiguous [m]
+  ambiguous_peak_ratio:        0.95         # a second peak above this fraction of the best ...
+  ambiguous_peak_distance_m:   0.15         # ... further than this: status ambiguous [m]
+  hologram_step_m:             0.001        # hologram: final grid step (after a 1 cm pass) [m]
+incremental:
+  burst_gap_s:                 2.0          # a tag's burst ends after this long without reads [s]
+  resolve_aperture_gain_m:     0.20         # re-solve when a later pass extends the aperture by this [m]
+  max_queue:                   64           # pending solve jobs; more are dropped (counted) and retried
+  max_reads_per_tag:           20000        # oldest reads of a tag are discarded beyond this

@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.10)
+project(monitor_sarfid_ros)
+find_package(catkin REQUIRED COMPONENTS monitor_common monitor_msgs monitor_sarfid
+  monitor_ros_common roscpp nodelet pluginlib geometry_msgs visualization_msgs diagnostic_updater
+  std_srvs tf2 tf2_ros)
+catkin_package(INCLUDE_DIRS include
+  CATKIN_DEPENDS monitor_sarfid monitor_msgs roscpp nodelet)
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+add_library(monitor_sarfid_ros_nodelets src/sarfid_nodelet.cc)
+target_link_libraries(monitor_sarfid_ros_nodelets ${catkin_LIBRARIES})
+add_dependencies(monitor_sarfid_ros_nodelets ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS monitor_sarfid_ros_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  monitor_add_gtest(monitor_sarfid_ros_test test/params_files_test.cc)
+  target_link_libraries(monitor_sarfid_ros_test ${catkin_LIBRARIES})
+  target_compile_definitions(monitor_sarfid_ros_test PRIVATE
+    MONITOR_PARAMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../params")
+  add_rostest_gtest(sarfid_rostest test/sarfid.test test/sarfid_rostest.cc)
+  target_link_libraries(sarfid_rostest ${catkin_LIBRARIES})
+  add_dependencies(sarfid_rostest monitor_sarfid_ros_nodelets)
+endif()
