@@ -22,8 +22,10 @@ TEST(ParamsFilesTest, ArmMotionInArmJointPublisherYaml) {
 TEST(ParamsFilesTest, CheckParamsFileReportsMissingKeys) {
   const std::string path = ::testing::TempDir() + "partial_robot.yaml";
   std::ofstream(path) << "base_width_m: 0.58\n";
-  EXPECT_NE(CheckParamsFile<RobotGeometryOptions>(path).find("missing: base_length_m"),
-            std::string::npos);
+  const std::string missing = CheckParamsFile<RobotGeometryOptions>(path);
+  EXPECT_NE(missing.find("missing: "), std::string::npos) << missing;
+  EXPECT_NE(missing.find("base_length_m"), std::string::npos) << missing;
+  EXPECT_EQ(missing.find("base_width_m"), std::string::npos) << missing;
   std::ofstream(path) << "base_width_m: 0.58\nbase_widht_m: 1\n";
   EXPECT_NE(CheckParamsFile<RobotGeometryOptions>(path).find("unknown key 'base_widht_m'"),
             std::string::npos);

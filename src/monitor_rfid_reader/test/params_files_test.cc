@@ -10,27 +10,10 @@
 namespace monitor_rfid_reader {
 namespace {
 
-void CollectKeys(const YAML::Node& node, const std::string& prefix, std::vector<std::string>* out) {
-  for (const auto& item : node) {
-    const std::string key = prefix + item.first.as<std::string>();
-    if (item.second.IsMap()) {
-      CollectKeys(item.second, key + ".", out);
-    } else {
-      out->push_back(key);
-    }
-  }
-}
-
 template <class Options>
 void ExpectFileListsEveryKey(const std::string& file) {
   const std::string path = std::string(MONITOR_PARAMS_DIR) + "/" + file;
-  EXPECT_NO_THROW(monitor_common::OptionsFromYamlFile<Options>(path)) << path;
-  std::vector<std::string> in_file;
-  CollectKeys(monitor_common::LoadYamlFile(path), "", &in_file);
-  std::vector<std::string> expected = monitor_common::ListKeys<Options>();
-  std::sort(in_file.begin(), in_file.end());
-  std::sort(expected.begin(), expected.end());
-  EXPECT_EQ(in_file, expected) << path << " must list every key of its options struct";
+  EXPECT_EQ(monitor_common::CheckParamsFile<Options>(path), "");
 }
 
 TEST(ParamsFilesTest, RfidReaderYaml) {
@@ -41,13 +24,8 @@ TEST(ParamsFilesTest, RfidReplayYamlListsEveryKey) {
   // reads_csv is empty in the shipped file (set per run), so only the key list is checked, then a
   // copy with a path must validate.
   const std::string path = std::string(MONITOR_PARAMS_DIR) + "/rfid_replay.yaml";
-  std::vector<std::string> in_file;
   YAML::Node node = monitor_common::LoadYamlFile(path);
-  CollectKeys(node, "", &in_file);
-  std::vector<std::string> expected = monitor_common::ListKeys<ReplayOptions>();
-  std::sort(in_file.begin(), in_file.end());
-  std::sort(expected.begin(), expected.end());
-  EXPECT_EQ(in_file, expected);
+  EXPECT_EQ(monitor_common::KeysMismatch<ReplayOptions>(node, path), "");
   node["reads_csv"] = "/tmp/reads.csv";
   EXPECT_NO_THROW(monitor_common::OptionsFromYaml<ReplayOptions>(node, path));
 }

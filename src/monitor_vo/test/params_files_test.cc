@@ -10,27 +10,10 @@
 namespace monitor_vo {
 namespace {
 
-void CollectKeys(const YAML::Node& node, const std::string& prefix, std::vector<std::string>* out) {
-  for (const auto& item : node) {
-    const std::string key = prefix + item.first.as<std::string>();
-    if (item.second.IsMap()) {
-      CollectKeys(item.second, key + ".", out);
-    } else {
-      out->push_back(key);
-    }
-  }
-}
-
 template <class Options>
 void ExpectFileListsEveryKey(const std::string& file, const std::string& section = "") {
   const std::string path = std::string(MONITOR_PARAMS_DIR) + "/" + file;
-  EXPECT_NO_THROW(monitor_common::OptionsFromYamlFile<Options>(path, section)) << path;
-  std::vector<std::string> in_file;
-  CollectKeys(monitor_common::LoadYamlFile(path, section), "", &in_file);
-  std::vector<std::string> expected = monitor_common::ListKeys<Options>();
-  std::sort(in_file.begin(), in_file.end());
-  std::sort(expected.begin(), expected.end());
-  EXPECT_EQ(in_file, expected) << path << " must list every key of its options struct";
+  EXPECT_EQ(monitor_common::CheckParamsFile<Options>(path, section), "");
 }
 
 TEST(ParamsFilesTest, RgbdOdometryYaml) {

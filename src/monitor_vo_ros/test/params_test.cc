@@ -9,28 +9,15 @@
 namespace monitor_vo_ros {
 namespace {
 
-void CollectKeys(const YAML::Node& node, const std::string& prefix, std::vector<std::string>* out) {
-  for (const auto& item : node) {
-    const std::string key = prefix + item.first.as<std::string>();
-    if (item.second.IsMap()) {
-      CollectKeys(item.second, key + ".", out);
-    } else {
-      out->push_back(key);
-    }
-  }
-}
-
 TEST(NodeParamsTest, ShippedFilesListEveryKey) {
   const std::string dir = MONITOR_PARAMS_DIR;
   YAML::Node node = YAML::Clone(monitor_common::LoadYamlFile(dir + "/odometry_fusion.yaml"));
   node["odometry"] = monitor_common::LoadYamlFile(dir + "/rgbd_odometry.yaml");
   EXPECT_NO_THROW(monitor_common::OptionsFromYaml<OdometryNodeOptions>(node, "params"));
-  std::vector<std::string> in_files;
-  CollectKeys(node, "", &in_files);
-  std::vector<std::string> expected = monitor_common::ListKeys<OdometryNodeOptions>();
-  std::sort(in_files.begin(), in_files.end());
-  std::sort(expected.begin(), expected.end());
-  EXPECT_EQ(in_files, expected);
+  EXPECT_EQ(monitor_common::KeysMismatch<OdometryNodeOptions>(node,
+                                                              "odometry_fusion.yaml + "
+                                                              "rgbd_odometry.yaml"),
+            "");
 }
 
 TEST(NodeParamsTest, T265ConfidenceFromCovariance) {

@@ -163,6 +163,28 @@ Options OptionsFromYamlFile(const std::string& path, const std::string& section 
 // Full key paths of the scalar and list entries of a YAML map ("a.b.c"), in file order.
 std::vector<std::string> ListYamlKeys(const YAML::Node& map);
 
+// "" when the scalar/list keys of `map` are exactly the keys of Options, else what differs
+// ("<source>: missing keys: ...; extra keys: ..."). Does not validate values.
+template <class Options>
+std::string KeysMismatch(const YAML::Node& map, const std::string& source) {
+  const std::vector<std::string> in_file = ListYamlKeys(map);
+  const std::set<std::string> have(in_file.begin(), in_file.end());
+  const std::vector<std::string> expected_list = ListKeys<Options>();
+  const std::set<std::string> expected(expected_list.begin(), expected_list.end());
+  std::string missing, extra;
+  for (const auto& key : expected) {
+    if (!have.count(key)) missing += (missing.empty() ? "" : ", ") + key;
+  }
+  for (const auto& key : have) {
+    if (!expected.count(key)) extra += (extra.empty() ? "" : ", ") + key;
+  }
+  if (missing.empty() && extra.empty()) return "";
+  std::string out = source + ": does not list exactly the keys of its options struct;";
+  if (!missing.empty()) out += " missing: " + missing + ";";
+  if (!extra.empty()) out += " extra: " + extra + ";";
+  return out;
+}
+
 // For the tests of shipped params files: "" when `path` (at `section`) loads, validates and lists
 // exactly the keys of Options; otherwise what is wrong (load error, missing keys, extra keys).
 template <class Options>
@@ -172,14 +194,7 @@ std::string CheckParamsFile(const std::string& path, const std::string& section 
   } catch (const OptionsError& e) {
     return e.what();
   }
-  const std::vector<std::string> in_file = ListYamlKeys(LoadYamlFile(path, section));
-  const std::set<std::string> file_keys(in_file.begin(), in_file.end());
-  const std::vector<std::string> expected = ListKeys<Options>();
-  std::string missing;
-  for (const auto& key : expected) {
-    if (!file_keys.count(key)) missing += (missing.empty() ? "" : ", ") + key;
-  }
-  return missing.empty() ? "" : path + ": does not list every key; missing: " + missing;
+  return KeysMismatch<Options>(LoadYamlFile(path, section), path);
 }
 
 // Writes the options as YAML (every key, current values): used to document defaults.
