@@ -2,10 +2,12 @@
   <!-- A simulated inventory round with the live stack, on sim time:
          simulator (monitor_sim_ros) -> robot model (URDF + robot_state_publisher; the simulator
          publishes the arm joint states) -> one nodelet manager with the odometry fusion (RGB-D +
-         T265 + wheels: /odom, tf odom -> base_link), the map server and AMCL (map -> odom).
+         T265 + wheels: /odom, tf odom -> base_link), the map server, AMCL (map -> odom) and SARFID
+         (/rfid/reads + tf -> /sarfid/tags, /sarfid/markers, the inventory file on exit).
        The offline main job (make demo) runs the same cores through the offline tools.
        roslaunch launch/sim_inventory_round.launch [scenario:=C] [antennas:=rotating|fixed]
-                 [rounds:=1] [seed:=1] [rviz:=true] [bag:=/path/run.bag] -->
+                 [rounds:=1] [seed:=1] [rviz:=true] [bag:=/path/run.bag]
+                 [inventory_file:=/path/tags.csv] -->
   <arg name="scenario" default="C"/>          <!-- A | B | C | tiny -->
   <arg name="antennas" default="rotating"/>
   <arg name="rounds" default="0"/>            <!-- 0: the scenario's -->
@@ -13,6 +15,7 @@
   <arg name="real_time_factor" default="3.0"/>
   <arg name="rviz" default="false"/>
   <arg name="bag" default=""/>                <!-- record every topic to this bag -->
+  <arg name="inventory_file" default=""/>     <!-- SARFID writes the T.csv inventory here on exit -->
   <arg name="initial_pose_x" default="2.0"/>  <!-- the dock: the route's first waypoint -->
   <arg name="initial_pose_y" default="4.0"/>
   <arg name="initial_pose_a" default="0.0"/>
@@ -55,6 +58,12 @@
     <param name="initial_pose_y" value="$(arg initial_pose_y)"/>
     <param name="initial_pose_a" value="$(arg initial_pose_a)"/>
     <param name="use_saved_pose" value="false"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="sarfid"
+        args="load monitor_sarfid_ros/SarfidNodelet monitor_manager">
+    <rosparam command="load" file="$(arg params_dir)/sarfid_nodelet.yaml"/>
+    <param name="inventory_file" value="$(arg inventory_file)"/>
   </node>
 
   <node if="$(eval bag != '')" pkg="rosbag" type="record" name="record" args="-a -O $(arg bag)"/>
