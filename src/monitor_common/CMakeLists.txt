@@ -16,6 +16,7 @@ include(cmake/monitor_project.cmake)
 
 add_library(monitor_common
   src/options.cc
+  src/command_line.cc
   src/csv.cc
   src/atomic_file.cc
   src/trajectory.cc
@@ -39,6 +40,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   monitor_add_gtest(monitor_common_test
     test/options_test.cc
+    test/command_line_test.cc
     test/csv_test.cc
     test/trajectory_test.cc
     test/robot_geometry_test.cc

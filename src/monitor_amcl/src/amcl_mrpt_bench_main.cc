@@ -27,6 +27,7 @@
 
 #include "monitor_amcl/amcl.h"
 #include "monitor_amcl/carmen_localization.h"
+#include "monitor_common/command_line.h"
 #include "monitor_common/robot_geometry.h"
 #include "monitor_map/carmen_log.h"
 #include "monitor_map/map_io.h"
@@ -74,31 +75,20 @@ Accuracy Evaluate(const std::vector<Eigen::Vector3d>& est, const std::vector<dou
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map_path, carmen, truth_path;
-  int particles = 2000, seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) Usage(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--map") {
-      map_path = value();
-    } else if (arg == "--carmen") {
-      carmen = value();
-    } else if (arg == "--truth") {
-      truth_path = value();
-    } else if (arg == "--particles") {
-      particles = std::atoi(value().c_str());
-    } else if (arg == "--seed") {
-      seed = std::atoi(value().c_str());
-    } else {
-      Usage("unknown argument '" + arg + "'");
-    }
+  monitor_common::ParsedArgs args;
+  try {
+    args = monitor_common::ParseArgs(argc, argv,
+                                     {"--map", "--carmen", "--truth", "--particles", "--seed"}, {},
+                                     {"--map", "--carmen", "--truth"});
+  } catch (const monitor_common::UsageError& e) {
+    Usage(e.what());
   }
-  if (map_path.empty() || carmen.empty() || truth_path.empty() || particles < 1) {
-    Usage("--map, --carmen and --truth are required");
-  }
+  if (args.help()) Usage("help");
+  const std::string map_path = args.Get("--map"), carmen = args.Get("--carmen"),
+                    truth_path = args.Get("--truth");
+  const int particles = std::atoi(args.Get("--particles", "2000").c_str());
+  const int seed = std::atoi(args.Get("--seed", "1").c_str());
+  if (particles < 1) Usage("--particles must be >= 1");
   try {
     const monitor_map::OccupancyGrid grid = monitor_map::LoadMap(map_path);
     const auto scans = monitor_map::ReadCarmenScans(carmen);

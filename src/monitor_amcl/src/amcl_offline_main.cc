@@ -13,6 +13,7 @@
 
 #include "monitor_amcl/amcl.h"
 #include "monitor_amcl/carmen_localization.h"
+#include "monitor_common/command_line.h"
 #include "monitor_common/csv.h"
 #include "monitor_common/options.h"
 #include "monitor_map/carmen_log.h"
@@ -46,35 +47,19 @@ Eigen::Vector3d Triplet(const std::string& flag, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map_path, carmen, out, params, initial, offset;
-  bool global = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) Usage(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--map") {
-      map_path = value();
-    } else if (arg == "--carmen") {
-      carmen = value();
-    } else if (arg == "--out") {
-      out = value();
-    } else if (arg == "--params") {
-      params = value();
-    } else if (arg == "--initial") {
-      initial = value();
-    } else if (arg == "--laser-offset") {
-      offset = value();
-    } else if (arg == "--global") {
-      global = true;
-    } else {
-      Usage("unknown argument '" + arg + "'");
-    }
+  monitor_common::ParsedArgs args;
+  try {
+    args = monitor_common::ParseArgs(
+        argc, argv, {"--map", "--carmen", "--out", "--params", "--initial", "--laser-offset"},
+        {"--global"}, {"--map", "--carmen", "--out"});
+  } catch (const monitor_common::UsageError& e) {
+    Usage(e.what());
   }
-  if (map_path.empty() || carmen.empty() || out.empty()) {
-    Usage("--map, --carmen and --out are required");
-  }
+  if (args.help()) Usage("help");
+  const std::string map_path = args.Get("--map"), carmen = args.Get("--carmen"),
+                    out = args.Get("--out"), params = args.Get("--params"),
+                    initial = args.Get("--initial"), offset = args.Get("--laser-offset");
+  const bool global = args.Has("--global");
   if (global && !initial.empty()) Usage("--initial and --global exclude each other");
   Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero(), laser_offset = Eigen::Vector3d::Zero();
   if (!initial.empty()) initial_pose = Triplet("--initial", initial);

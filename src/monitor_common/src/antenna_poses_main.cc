@@ -9,11 +9,11 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "monitor_common/atomic_file.h"
+#include "monitor_common/command_line.h"
 #include "monitor_common/csv.h"
 #include "monitor_common/options.h"
 #include "monitor_common/robot_geometry.h"
@@ -62,46 +62,37 @@ ArmLog LoadArms(const std::string& path) {
 }
 
 int Run(int argc, char** argv) {
-  std::map<std::string, std::string> args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string key = argv[i];
-    if (key.rfind("--", 0) != 0 || i + 1 >= argc) {
-      std::cerr << "antenna_poses: bad argument '" << key << "'\n" << kUsage << "\n";
-      return 2;
-    }
-    args[key] = argv[++i];
+  monitor_common::ParsedArgs args;
+  try {
+    args = monitor_common::ParseArgs(argc, argv,
+                                     {"--trajectory", "--arms", "--out", "--robot", "--antennas"},
+                                     {}, {"--trajectory", "--arms", "--out"});
+  } catch (const monitor_common::UsageError& e) {
+    std::cerr << "antenna_poses: " << e.what() << "\n" << kUsage << "\n";
+    return 2;
   }
-  for (const char* required : {"--trajectory", "--arms", "--out"}) {
-    if (!args.count(required)) {
-      std::cerr << "antenna_poses: " << required << " is required\n" << kUsage << "\n";
-      return 2;
-    }
-  }
-  for (const auto& kv : args) {
-    if (kv.first != "--trajectory" && kv.first != "--arms" && kv.first != "--out" &&
-        kv.first != "--robot" && kv.first != "--antennas") {
-      std::cerr << "antenna_poses: unknown option '" << kv.first << "'\n" << kUsage << "\n";
-      return 2;
-    }
+  if (args.help()) {
+    std::cout << kUsage << "\n";
+    return 0;
   }
   monitor_common::RobotGeometryOptions geometry;
-  if (args.count("--robot")) {
-    geometry =
-        monitor_common::OptionsFromYamlFile<monitor_common::RobotGeometryOptions>(args["--robot"]);
+  if (args.Has("--robot")) {
+    geometry = monitor_common::OptionsFromYamlFile<monitor_common::RobotGeometryOptions>(
+        args.Get("--robot"));
   }
   std::vector<int> ports = {1, 2, 3, 4};
-  if (args.count("--antennas")) {
+  if (args.Has("--antennas")) {
     ports.clear();
-    for (const auto& field : monitor_common::SplitCsvLine(args["--antennas"])) {
+    for (const auto& field : monitor_common::SplitCsvLine(args.Get("--antennas"))) {
       const int port = std::atoi(field.c_str());
       monitor_common::AntennaByPort(port);  // throws for a port outside 1..4
       ports.push_back(port);
     }
   }
-  const auto trajectory = monitor_common::Trajectory::LoadTum(args["--trajectory"]);
-  const ArmLog arms = LoadArms(args["--arms"]);
+  const auto trajectory = monitor_common::Trajectory::LoadTum(args.Get("--trajectory"));
+  const ArmLog arms = LoadArms(args.Get("--arms"));
   size_t written = 0, skipped = 0;
-  monitor_common::WriteFileAtomically(args["--out"], [&](std::ofstream& out) {
+  monitor_common::WriteFileAtomically(args.Get("--out"), [&](std::ofstream& out) {
     out << "t,antenna,x,y,z,qx,qy,qz,qw\n";
     char buf[256];
     for (const auto& p : trajectory.poses()) {
@@ -127,7 +118,7 @@ int Run(int argc, char** argv) {
   std::printf(
       "antenna_poses: %zu poses of %zu antennas from %zu base poses (%zu outside the arm "
       "log) -> %s\n",
-      written, ports.size(), trajectory.size(), skipped, args["--out"].c_str());
+      written, ports.size(), trajectory.size(), skipped, args.Get("--out").c_str());
   return 0;
 }
 

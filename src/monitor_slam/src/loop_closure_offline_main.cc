@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "monitor_common/atomic_file.h"
+#include "monitor_common/command_line.h"
 #include "monitor_common/csv.h"
 #include "monitor_common/options.h"
 #include "monitor_slam/image_sequence.h"
@@ -30,27 +31,21 @@ int Usage(const std::string& problem) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string images_dir, depth_dir, out, params;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      std::cout << "usage: " << kTool << kUsage;
-      return 0;
-    }
-    if (i + 1 >= argc) return Usage("missing value after " + arg);
-    if (arg == "--images") {
-      images_dir = argv[++i];
-    } else if (arg == "--depth") {
-      depth_dir = argv[++i];
-    } else if (arg == "--out") {
-      out = argv[++i];
-    } else if (arg == "--params") {
-      params = argv[++i];
-    } else {
-      return Usage("unknown argument " + arg);
-    }
+  monitor_common::ParsedArgs args;
+  try {
+    args = monitor_common::ParseArgs(argc, argv, {"--images", "--depth", "--out", "--params"}, {},
+                                     {"--images", "--out"});
+  } catch (const monitor_common::UsageError& e) {
+    return Usage(e.what());
   }
-  if (images_dir.empty() || out.empty()) return Usage("--images and --out are required");
+  if (args.help()) {
+    std::cout << "usage: " << kTool << kUsage;
+    return 0;
+  }
+  const std::string images_dir = args.Get("--images");
+  const std::string depth_dir = args.Get("--depth");
+  const std::string out = args.Get("--out");
+  const std::string params = args.Get("--params");
   try {
     monitor_slam::LoopClosureOptions options;
     if (!params.empty()) {

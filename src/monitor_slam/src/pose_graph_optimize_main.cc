@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "monitor_common/command_line.h"
 #include "monitor_common/csv.h"
 #include "monitor_common/options.h"
 #include "monitor_slam/graph_io.h"
@@ -24,25 +25,20 @@ int Usage(const std::string& problem) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string in, out, params;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      std::cout << "usage: " << kTool << " --in GRAPH --out OUT.g2o [--params pose_graph.yaml]\n";
-      return 0;
-    }
-    if (i + 1 >= argc) return Usage("missing value after " + arg);
-    if (arg == "--in") {
-      in = argv[++i];
-    } else if (arg == "--out") {
-      out = argv[++i];
-    } else if (arg == "--params") {
-      params = argv[++i];
-    } else {
-      return Usage("unknown argument " + arg);
-    }
+  monitor_common::ParsedArgs args;
+  try {
+    args =
+        monitor_common::ParseArgs(argc, argv, {"--in", "--out", "--params"}, {}, {"--in", "--out"});
+  } catch (const monitor_common::UsageError& e) {
+    return Usage(e.what());
   }
-  if (in.empty() || out.empty()) return Usage("--in and --out are required");
+  if (args.help()) {
+    std::cout << "usage: " << kTool << " --in GRAPH --out OUT.g2o [--params pose_graph.yaml]\n";
+    return 0;
+  }
+  const std::string in = args.Get("--in");
+  const std::string out = args.Get("--out");
+  const std::string params = args.Get("--params");
   try {
     monitor_slam::PoseGraphOptions options;
     if (!params.empty()) {
