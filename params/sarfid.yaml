@@ -20,7 +20,7 @@ solver:
   beam_half_angle_deg:         52.5         # half of the antenna HPBW (105 deg) [deg]
   beam_margin_deg:             30.0         # cone widened by this: tags are read outside the HPBW [deg]
   feasible_fraction:           0.7          # a cell is feasible in the widened beam and range of this fraction of positions
-  retry_below_quality:         0.8          # an optimum with a lower NCC is searched again over the feasible volume of the strong reads (0: never)
+  retry_below_quality:         0.8          # an optimum with a lower NCC, or no feasible cell, is searched again over the feasible volume of the strong reads (0: never)
   feasible_window_db:          10.0         # strong reads: within this window of the 90th-percentile RSSI (>= rssi_window_db: no retry) [dB]
   feasibility_step_m:          0.2          # blocks tested for feasibility before the coarse grid [m]
   coarse_step_m:               0.1          # coarse grid step [m] (enlarged to respect max_coarse_cells)

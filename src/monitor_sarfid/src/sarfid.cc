@@ -818,7 +818,7 @@ std::vector<Observation> StrongReads(const std::vector<Observation>& observation
 namespace {
 TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
                           const SolverOptions& options, const std::optional<Box>& volume,
-                          double feasible_min_rssi);
+                          double feasible_min_rssi, bool* infeasible);
 }  // namespace
 
 TagEstimate SolveTag(const std::vector<Observation>& all_observations, const SolverOptions& options,
@@ -829,19 +829,26 @@ TagEstimate SolveTag(const std::vector<Observation>& all_observations, const Sol
     return SolveOnBalancedAperture(all_observations, options, volume,
                                    SolveTag(all_observations, all_reads, volume));
   }
-  TagEstimate est =
-      SolveOnVolume(all_observations, options, volume, -std::numeric_limits<double>::infinity());
-  // A poor optimum (docs/sarfid.md, step 5): searched again over the feasible volume of the
-  // strong reads only (feasible_window_db), the better NCC (the same matching function) wins. A
-  // robot parked 4 m from a tag reads it at 10-20 dB below its near passes, inside the RSSI
-  // window; when those reads are more than 1 - feasible_fraction of the samples, the tag's place
-  // is out of their range and infeasible, and the search returns a compromise (NCC 0.4-0.5).
+  bool infeasible = false;
+  TagEstimate est = SolveOnVolume(all_observations, options, volume,
+                                  -std::numeric_limits<double>::infinity(), &infeasible);
+  // A poor optimum, or no feasible cell at all (docs/sarfid.md, step 5): searched again over the
+  // feasible volume of the strong reads only (feasible_window_db), the better NCC (the same
+  // matching function) wins. A robot parked 4 m from a tag reads it at 10-20 dB below its near
+  // passes, inside the RSSI window; when those reads are more than 1 - feasible_fraction of the
+  // samples, the tag's place is out of their range and infeasible: the search returns a
+  // compromise (NCC 0.4-0.5), or, when no cell is in range of enough samples, nothing.
   const double strong_min_rssi = FeasibleMinRssi(all_observations, options);
-  if (options.method != "hologram" && est.status != TagStatus::kInsufficient &&
-      est.quality < options.retry_below_quality && std::isfinite(strong_min_rssi)) {
-    TagEstimate retry = SolveOnVolume(all_observations, options, volume, strong_min_rssi);
+  const bool poor =
+      est.status != TagStatus::kInsufficient && est.quality < options.retry_below_quality;
+  if (options.method != "hologram" && options.retry_below_quality > 0.0 && (poor || infeasible) &&
+      std::isfinite(strong_min_rssi)) {
+    TagEstimate retry = SolveOnVolume(all_observations, options, volume, strong_min_rssi, nullptr);
     const int evaluations = est.evaluations + retry.evaluations;
-    if (retry.status != TagStatus::kInsufficient && retry.quality > est.quality) est = retry;
+    if (retry.status != TagStatus::kInsufficient &&
+        (est.status == TagStatus::kInsufficient || retry.quality > est.quality)) {
+      est = retry;
+    }
     est.evaluations = evaluations;
   }
   return est;
@@ -849,10 +856,12 @@ TagEstimate SolveTag(const std::vector<Observation>& all_observations, const Sol
 
 namespace {
 // The search of SolveTag with the feasible volume of the samples with a read of at least
-// feasible_min_rssi (-inf: every sample).
+// feasible_min_rssi (-inf: every sample). *infeasible (if given) tells an insufficient result
+// that is so only because no cell is feasible.
 TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
                           const SolverOptions& options, const std::optional<Box>& volume,
-                          double feasible_min_rssi) {
+                          double feasible_min_rssi, bool* infeasible) {
+  if (infeasible) *infeasible = false;
   std::vector<Observation> observations = StrongReads(all_observations, options.rssi_window_db);
   // A calibrated phase centre (docs/sarfid.md): every pose moved along its boresight.
   for (auto& o : observations)
@@ -891,7 +900,10 @@ TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
   }
   const Box box = FeasibleBox(f, options, volume);
   est.search_box = box;
-  if (((box.max - box.min).array() < -1e-12).any()) return Insufficient(est, "no feasible volume");
+  if (((box.max - box.min).array() < -1e-12).any()) {
+    if (infeasible) *infeasible = true;
+    return Insufficient(est, "no feasible volume");
+  }
   const std::vector<int> axes = FreeAxes(box);
 
   int evaluations = 0;
@@ -900,7 +912,10 @@ TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
   // feasibility, then the feasible blocks cut into cells of about coarse_step_m (enlarged so that
   // there are at most max_coarse_cells) where the matching function is evaluated.
   const FeasibleBlocks blocks = FindFeasibleBlocks(f, options, box);
-  if (blocks.centres.empty()) return Insufficient(est, "no feasible cell");
+  if (blocks.centres.empty()) {
+    if (infeasible) *infeasible = true;
+    return Insufficient(est, "no feasible cell");
+  }
   double step = options.coarse_step_m;
   Eigen::Vector3i sub = Eigen::Vector3i::Ones();
   for (;;) {

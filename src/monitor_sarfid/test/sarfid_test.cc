@@ -200,6 +200,46 @@ TEST(SolveTagTest, FarParkedReadsDoNotMakeTheTagInfeasible) {
   EXPECT_EQ(est.status, TagStatus::kOk) << est.reason;
 }
 
+// The same parked reads further away (7 m): no cell is in range of feasible_fraction of the
+// samples, and the search over every read finds nothing. A tag read 500 times must not end
+// insufficient: the feasible volume of the strong reads is searched (the live round's tag
+// E2801C...16, docs/sarfid.md).
+TEST(SolveTagTest, NoFeasibleCellIsSearchedAgainOnTheStrongReads) {
+  const Eigen::Vector3d tag(0.0, 0.6, 1.2);
+  std::mt19937 rng(11);
+  std::vector<Observation> reads = SimulateTagReads(tag, RotatingPass(), &rng);
+  ASSERT_GT(reads.size(), 150u);
+  SyntheticPass parked = RotatingPass();
+  parked.speed_m_s = 0.0;
+  parked.x_start_m = -7.0;
+  parked.duration_s = 60.0;
+  parked.max_range_m = 8.5;
+  parked.beam_half_angle_deg = 90.0;
+  parked.reads_per_tag = 300;
+  std::mt19937 same_offsets(11);
+  std::vector<Observation> far = SimulateTagReads(tag, parked, &same_offsets);
+  ASSERT_GT(far.size(), 250u);
+  const double reference = RssiReference(reads);
+  for (Observation& o : far) {
+    o.t_s += 100.0;
+    o.rssi_dbm = reference - 13.5;
+    reads.push_back(o);
+  }
+  const double all_reference = RssiReference(reads);
+  ASSERT_GT(far.front().rssi_dbm, all_reference - SolverOptions().rssi_window_db);
+  ASSERT_LT(far.front().rssi_dbm, all_reference - SolverOptions().feasible_window_db);
+  SolverOptions no_retry;
+  no_retry.retry_below_quality = 0.0;
+  const TagEstimate nothing = SolveTag(reads, no_retry);
+  EXPECT_EQ(nothing.status, TagStatus::kInsufficient);
+  EXPECT_EQ(nothing.reason, "no feasible cell");
+  const TagEstimate est = SolveTag(reads, SolverOptions());
+  EXPECT_EQ(est.status, TagStatus::kOk) << est.reason;
+  EXPECT_LT((est.p_world - tag).norm(), 0.03) << est.p_world.transpose();
+  EXPECT_GT(est.quality, 0.8);
+  EXPECT_EQ(est.n_reads, static_cast<int>(reads.size()));
+}
+
 // A tag passed close by: only 16 reads in the RSSI window (the closest ones), the others 18 dB
 // weaker. Fewer than min_window_reads: solved on the reads of the resolve window; the status
 // insufficient is still decided on the window (min_reads).

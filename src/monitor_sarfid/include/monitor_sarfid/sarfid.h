@@ -56,8 +56,9 @@ struct SolverOptions {
   double beam_margin_deg = 30.0;      // cone widened by this: tags are read outside the HPBW [deg]
   double feasible_fraction =
       0.7;  // a cell is feasible in the widened beam and range of this fraction of positions
-  double retry_below_quality = 0.8;  // an optimum with a lower NCC is searched again over the
-                                     // feasible volume of the strong reads (0: never)
+  double retry_below_quality = 0.8;  // an optimum with a lower NCC, or no feasible cell, is
+                                     // searched again over the feasible volume of the strong
+                                     // reads (0: never)
   double feasible_window_db = 10.0;  // strong reads: within this window of the 90th-percentile
                                      // RSSI (>= rssi_window_db: no retry) [dB]
   // Search: coarse grid, particle swarm from the best cells, local refinement.
