@@ -216,7 +216,5 @@ int main(int argc, char** argv) {
       "amcl_mrpt_bench", kUsage,
       {"--map", "--carmen", "--truth", "--particles", "--seed", "--params"}, {},
       {"--map", "--carmen", "--truth"});
-  tool.help = monitor_common::ToolSpec::Help::kAsUsageError;  // "amcl_mrpt_bench: help", exit 2
-  tool.help_exit_code = 2;
   return monitor_common::RunTool(tool, argc, argv, Run);
 }

@@ -105,7 +105,5 @@ int main(int argc, char** argv) {
       "amcl_offline", kUsage,
       {"--map", "--carmen", "--out", "--params", "--initial", "--laser-offset"}, {"--global"},
       {"--map", "--carmen", "--out"});
-  tool.help = monitor_common::ToolSpec::Help::kAsUsageError;  // "amcl_offline: help", exit 2
-  tool.help_exit_code = 2;
   return monitor_common::RunTool(tool, argc, argv, Run);
 }

@@ -12,7 +12,6 @@ const char* kUsage = "usage: generate_urdf [--params robot.yaml] [--out robot.ur
 
 int main(int argc, char** argv) {
   monitor_common::ToolSpec tool{"generate_urdf", kUsage, {"--params", "--out"}};
-  tool.usage_layout = monitor_common::ToolSpec::UsageLayout::kInParentheses;
   return monitor_common::RunTool(tool, argc, argv, [](const monitor_common::ParsedArgs& args) {
     monitor_common::RobotGeometryOptions geometry;
     if (args.Has("--params")) {

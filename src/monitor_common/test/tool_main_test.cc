@@ -66,12 +66,20 @@ TEST(ToolMainTest, UsageErrorsExit2WithTheUsage) {
   EXPECT_TRUE(o.body_ran);
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "tool: --in: not a file name\n" + usage + "\n");
+  EXPECT_EQ(o.out, "");
+}
 
-  ToolSpec inline_usage = Tool();
-  inline_usage.usage_layout = ToolSpec::UsageLayout::kInParentheses;
-  o = RunFake(inline_usage, {"--in", "a.csv", "--bogus"});
+TEST(ToolMainTest, AMultiLineUsageIsPrintedWhole) {
+  ToolSpec tool = Tool();
+  tool.usage = "usage: tool --in F\n  --in F  the input";
+  Outcome o = RunFake(tool, {"--bogus"});
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "tool: unknown argument '--bogus' (" + usage + ")\n");
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(o.err, "tool: unknown argument '--bogus'\nusage: tool --in F\n  --in F  the input\n");
+  o = RunFake(tool, {"-h"});
+  EXPECT_EQ(o.code, 0);
+  EXPECT_EQ(o.out, "usage: tool --in F\n  --in F  the input\n");
+  EXPECT_EQ(o.err, "");
 }
 
 TEST(ToolMainTest, OtherErrorsExit1OnOneLine) {
@@ -81,34 +89,18 @@ TEST(ToolMainTest, OtherErrorsExit1OnOneLine) {
   EXPECT_EQ(o.err, "tool: in.csv:3: bad value\n");
 }
 
-TEST(ToolMainTest, Help) {
+// --help / -h: the usage on stdout and exit 0, whatever else is on the command line (the required
+// --in is not checked, the body does not run), for every tool alike.
+TEST(ToolMainTest, HelpPrintsTheUsageOnStdoutAndExits0) {
   const std::string usage = Tool().usage;
-  Outcome o = RunFake(Tool(), {"--help"});  // skips the required --in and the body
-  EXPECT_FALSE(o.body_ran);
-  EXPECT_EQ(o.code, 0);
-  EXPECT_EQ(o.out, usage + "\n");
-  EXPECT_EQ(o.err, "");
-  EXPECT_EQ(RunFake(Tool(), {"-h"}).out, usage + "\n");
-
-  ToolSpec on_stderr = Tool();
-  on_stderr.help = ToolSpec::Help::kStderr;
-  o = RunFake(on_stderr, {"--help"});
-  EXPECT_EQ(o.code, 0);
-  EXPECT_EQ(o.out, "");
-  EXPECT_EQ(o.err, usage + "\n");
-
-  ToolSpec as_error = Tool();
-  as_error.help = ToolSpec::Help::kAsUsageError;
-  as_error.help_exit_code = 2;
-  o = RunFake(as_error, {"--help"});
-  EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.out, "");
-  EXPECT_EQ(o.err, "tool: help\n" + usage + "\n");
-  as_error.usage_layout = ToolSpec::UsageLayout::kInParentheses;
-  as_error.help_exit_code = 0;
-  o = RunFake(as_error, {"--help"});
-  EXPECT_EQ(o.code, 0);
-  EXPECT_EQ(o.err, "tool: help (" + usage + ")\n");
+  for (const std::vector<const char*>& args :
+       std::vector<std::vector<const char*>>{{"--help"}, {"-h"}, {"--in", "a.csv", "--help"}}) {
+    const Outcome o = RunFake(Tool(), args);
+    EXPECT_FALSE(o.body_ran) << args.back();
+    EXPECT_EQ(o.code, 0) << args.back();
+    EXPECT_EQ(o.out, usage + "\n") << args.back();
+    EXPECT_EQ(o.err, "") << args.back();
+  }
 }
 
 TEST(ToolMainTest, DefaultStreamsAreStdoutAndStderr) {

@@ -97,7 +97,5 @@ int main(int argc, char** argv) {
   monitor_common::ToolSpec tool("carmen_noisy_odom", kUsage,
                                 {"--in", "--out", "--seed", "--level", "--params"}, {},
                                 {"--in", "--out", "--seed"});
-  tool.help = monitor_common::ToolSpec::Help::kAsUsageError;  // "carmen_noisy_odom: help", exit 2
-  tool.help_exit_code = 2;
   return monitor_common::RunTool(tool, argc, argv, Run);
 }

@@ -58,7 +58,5 @@ int main(int argc, char** argv) {
   monitor_common::ToolSpec tool("grid_from_poses", kUsage,
                                 {"--carmen", "--out", "--resolution", "--params"}, {},
                                 {"--carmen", "--out"});
-  tool.help = monitor_common::ToolSpec::Help::kAsUsageError;  // "grid_from_poses: help", exit 2
-  tool.help_exit_code = 2;
   return monitor_common::RunTool(tool, argc, argv, Run);
 }

@@ -1,6 +1,7 @@
 // Runs the built grid_from_poses and carmen_noisy_odom on a small generated log.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -18,12 +19,30 @@ int RunTool(const std::string& command) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-std::string ErrOf(const std::string& command, const std::string& dir) {
-  std::system((command + " >/dev/null 2>" + dir + "/err.txt").c_str());
-  std::ifstream in(dir + "/err.txt");
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+std::string ErrOf(const std::string& command, const std::string& dir) {
+  std::system((command + " >/dev/null 2>" + dir + "/err.txt").c_str());
+  return ReadAll(dir + "/err.txt");
+}
+
+struct Streams {
+  int code = -1;
+  std::string out, err;
+};
+
+Streams StreamsOf(const std::string& command, const std::string& dir) {
+  Streams r;
+  const int rc = std::system((command + " >" + dir + "/out.txt 2>" + dir + "/err.txt").c_str());
+  r.code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = ReadAll(dir + "/out.txt");
+  r.err = ReadAll(dir + "/err.txt");
+  return r;
 }
 
 std::string RoomLog() {
@@ -72,7 +91,6 @@ TEST_F(ToolsTest, GridFromPoses) {
   EXPECT_EQ(RunTool(Tool("grid_from_poses") + " --carmen x --out y --bogus 1"), 2);
   EXPECT_EQ(RunTool(Tool("grid_from_poses") + " --carmen x --carmen z --out y"), 2);
   EXPECT_EQ(RunTool(Tool("grid_from_poses") + " --carmen x --out"), 2);
-  EXPECT_EQ(RunTool(Tool("grid_from_poses") + " --help"), 2);
   const std::string usage = ErrOf(Tool("grid_from_poses") + " --carmen x --out y --bogus 1", dir_);
   EXPECT_EQ(usage.rfind("grid_from_poses: unknown", 0), 0u) << usage;
   WriteText(dir_ + "/bad.log", "FLASER 3 1 2\n");
@@ -118,6 +136,30 @@ TEST_F(ToolsTest, CarmenNoisyOdom) {
   std::getline(in, second);
   EXPECT_EQ(first, "# generated");
   EXPECT_EQ(second.rfind("ODOM 0 0 0", 0), 0u);
+}
+
+// Both tools answer as every RunTool tool: --help / -h print the usage on stdout and exit 0; a
+// usage error prints "<tool>: <what>" then the usage on the next line on stderr and exits 2.
+TEST_F(ToolsTest, HelpAndUsageErrors) {
+  for (const std::string name : {"grid_from_poses", "carmen_noisy_odom"}) {
+    const Streams help = StreamsOf(Tool(name) + " --help", dir_);
+    EXPECT_EQ(help.code, 0) << name;
+    EXPECT_EQ(help.out.rfind("usage: " + name + " --", 0), 0u) << help.out;
+    EXPECT_EQ(std::count(help.out.begin(), help.out.end(), '\n'), 1) << help.out;
+    EXPECT_EQ(help.err, "") << name;
+    const Streams h = StreamsOf(Tool(name) + " -h", dir_);
+    EXPECT_EQ(h.code, 0) << name;
+    EXPECT_EQ(h.out, help.out) << name;
+    const Streams bogus = StreamsOf(Tool(name) + " --bogus", dir_);
+    EXPECT_EQ(bogus.code, 2) << name;
+    EXPECT_EQ(bogus.out, "") << name;
+    EXPECT_EQ(bogus.err, name + ": unknown argument '--bogus'\n" + help.out);
+    const Streams none = StreamsOf(Tool(name), dir_);
+    EXPECT_EQ(none.code, 2) << name;
+    EXPECT_EQ(none.out, "") << name;
+    EXPECT_EQ(none.err, name + ": " + (name == "grid_from_poses" ? "--carmen" : "--in") +
+                            " is required\n" + help.out);
+  }
 }
 
 }  // namespace

@@ -160,6 +160,5 @@ int main(int argc, char** argv) {
   monitor_common::ToolSpec tool("bench_planner", kUsage,
                                 {"--map", "--params", "--pairs", "--min-distance", "--seed"}, {},
                                 {"--map"});
-  tool.help = monitor_common::ToolSpec::Help::kStderr;
   return monitor_common::RunTool(tool, argc, argv, Run);
 }

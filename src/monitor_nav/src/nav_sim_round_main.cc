@@ -146,6 +146,5 @@ int main(int argc, char** argv) {
                                 {"--scenario", "--route", "--params", "--safety", "--rounds",
                                  "--box", "--bias", "--seed", "--appear-min-distance", "--trace"},
                                 {}, {"--scenario", "--route"});
-  tool.help = monitor_common::ToolSpec::Help::kStderr;
   return monitor_common::RunTool(tool, argc, argv, Run);
 }

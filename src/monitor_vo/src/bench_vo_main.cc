@@ -648,6 +648,5 @@ int main(int argc, char** argv) {
                                 {"--tum", "--open3d", "--params", "--camera", "--sim", "--fusion",
                                  "--out-dir", "--visual-traj"},
                                 {"--odometry-only", "--fusion-modes"});
-  tool.usage_layout = monitor_common::ToolSpec::UsageLayout::kInParentheses;
   return monitor_common::RunTool(tool, argc, argv, Run);
 }

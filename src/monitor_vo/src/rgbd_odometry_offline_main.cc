@@ -110,7 +110,5 @@ int main(int argc, char** argv) {
   monitor_common::ToolSpec tool(kTool, kUsage,
                                 {"--dataset", "--out", "--prior", "--camera", "--params"}, {},
                                 {"--dataset", "--out"});
-  tool.usage_layout = monitor_common::ToolSpec::UsageLayout::kInParentheses;
-  tool.help = monitor_common::ToolSpec::Help::kAsUsageError;  // "...: help (usage: ...)", exit 0
   return monitor_common::RunTool(tool, argc, argv, Run);
 }

@@ -1,10 +1,10 @@
 // The main() of an offline tool: parse the command line (ParseArgs), answer --help, run the tool,
-// and turn its failures into the project's messages and exit codes:
-//   usage error (ParseArgs, or a UsageError thrown by the body)  -> "<name>: <what>" and the usage
+// and turn its failures into the project's messages and exit codes, the same for every tool:
+//   usage error (ParseArgs, or a UsageError thrown by the body)  -> "<name>: <what>\n<usage>\n"
 //                                                                   on stderr, exit 2
-//   any other std::exception thrown by the body                  -> "<name>: <what>" on stderr,
+//   any other std::exception thrown by the body                  -> "<name>: <what>\n" on stderr,
 //                                                                   exit 1
-//   --help / -h                                                  -> the usage (ToolSpec::help)
+//   --help / -h                                                  -> "<usage>\n" on stdout, exit 0
 //   otherwise                                                    -> the body's return value (the
 //                                                                   body prints its summary)
 //
@@ -31,18 +31,6 @@
 namespace monitor_common {
 
 struct ToolSpec {
-  // Where a usage error puts the usage text.
-  enum class UsageLayout {
-    kNextLine,       // "<name>: <what>\n<usage>\n"
-    kInParentheses,  // "<name>: <what> (<usage>)\n"
-  };
-  // What --help prints.
-  enum class Help {
-    kStdout,        // "<usage>\n" on stdout
-    kStderr,        // "<usage>\n" on stderr
-    kAsUsageError,  // the usage error of the message "help" on stderr
-  };
-
   // value_flags, switches, required: as ParseArgs'.
   ToolSpec(std::string name, std::string usage, std::vector<std::string> value_flags,
            std::vector<std::string> switches = {}, std::vector<std::string> required = {})
@@ -57,9 +45,6 @@ struct ToolSpec {
   std::vector<std::string> value_flags;
   std::vector<std::string> switches;
   std::vector<std::string> required;
-  UsageLayout usage_layout = UsageLayout::kNextLine;
-  Help help = Help::kStdout;
-  int help_exit_code = 0;  // exit code after --help
 };
 
 // The body gets the parsed command line and returns the exit code (0 on success; a tool may
