@@ -20,4 +20,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(slam_services_rostest test/sim_slam_services.test
     test/sim_slam_services_rostest.cc)
   target_link_libraries(slam_services_rostest ${catkin_LIBRARIES})
+  add_rostest_gtest(slam_no_database_rostest test/slam_no_database.test
+    test/slam_no_database_rostest.cc)
+  target_link_libraries(slam_no_database_rostest ${catkin_LIBRARIES})
 endif()
