@@ -117,8 +117,10 @@ TagEstimate SolveOnBalancedAperture(const std::vector<Observation>& observations
   for (int it = 0; it < b.iterations; ++it) {
     const std::vector<bool> mask = BalancedMask(observations, best.p_world, b);
     if (mask == last_mask) break;  // the read set is stable: the estimate is a fixed point
-    const TagEstimate next = SolveTag(Select(observations, mask), pass_options,
-                                      PassBox(best.p_world, b.search_radius_m, volume));
+    // Started from the previous estimate too (SolveTag's start): the pass keeps few cells.
+    const TagEstimate next =
+        SolveTag(Select(observations, mask), pass_options,
+                 PassBox(best.p_world, b.search_radius_m, volume), best.p_world);
     evaluations += next.evaluations;
     if (next.status == TagStatus::kInsufficient) break;
     best = next;

@@ -818,20 +818,22 @@ std::vector<Observation> StrongReads(const std::vector<Observation>& observation
 namespace {
 TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
                           const SolverOptions& options, const std::optional<Box>& volume,
-                          double feasible_min_rssi, bool* infeasible);
+                          double feasible_min_rssi, const std::optional<Eigen::Vector3d>& start,
+                          bool* infeasible);
 }  // namespace
 
 TagEstimate SolveTag(const std::vector<Observation>& all_observations, const SolverOptions& options,
-                     const std::optional<Box>& volume) {
+                     const std::optional<Box>& volume,
+                     const std::optional<Eigen::Vector3d>& start) {
   if (options.balanced_aperture.enabled && options.method != "hologram") {
     SolverOptions all_reads = options;  // first on every read, then on the balanced aperture
     all_reads.balanced_aperture.enabled = false;
     return SolveOnBalancedAperture(all_observations, options, volume,
-                                   SolveTag(all_observations, all_reads, volume));
+                                   SolveTag(all_observations, all_reads, volume, start));
   }
   bool infeasible = false;
   TagEstimate est = SolveOnVolume(all_observations, options, volume,
-                                  -std::numeric_limits<double>::infinity(), &infeasible);
+                                  -std::numeric_limits<double>::infinity(), start, &infeasible);
   // A poor optimum, or no feasible cell at all (docs/sarfid.md, step 5): searched again over the
   // feasible volume of the strong reads only (feasible_window_db), the better NCC (the same
   // matching function) wins. A robot parked 4 m from a tag reads it at 10-20 dB below its near
@@ -843,7 +845,8 @@ TagEstimate SolveTag(const std::vector<Observation>& all_observations, const Sol
       est.status != TagStatus::kInsufficient && est.quality < options.retry_below_quality;
   if (options.method != "hologram" && options.retry_below_quality > 0.0 && (poor || infeasible) &&
       std::isfinite(strong_min_rssi)) {
-    TagEstimate retry = SolveOnVolume(all_observations, options, volume, strong_min_rssi, nullptr);
+    TagEstimate retry =
+        SolveOnVolume(all_observations, options, volume, strong_min_rssi, start, nullptr);
     const int evaluations = est.evaluations + retry.evaluations;
     if (retry.status != TagStatus::kInsufficient &&
         (est.status == TagStatus::kInsufficient || retry.quality > est.quality)) {
@@ -860,7 +863,8 @@ namespace {
 // that is so only because no cell is feasible.
 TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
                           const SolverOptions& options, const std::optional<Box>& volume,
-                          double feasible_min_rssi, bool* infeasible) {
+                          double feasible_min_rssi, const std::optional<Eigen::Vector3d>& start,
+                          bool* infeasible) {
   if (infeasible) *infeasible = false;
   std::vector<Observation> observations = StrongReads(all_observations, options.rssi_window_db);
   // A calibrated phase centre (docs/sarfid.md): every pose moved along its boresight.
@@ -938,6 +942,14 @@ TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
   std::vector<double> values;
   f.EvaluateMany(cells, &values, /*coarse=*/true);
   evaluations += static_cast<int>(cells.size());
+  // The start point (a re-solve's previous estimate) as one more cell, ranked first: its children
+  // are evaluated on all samples at the first level and from then on compete as any cell. A
+  // balanced-aperture pass keeps few cells, and the coarse function (sub-apertures) ranked the
+  // cell of the true peak below them (the live round's tag E2801C02...14, docs/sarfid.md).
+  if (start && box.Contains(*start) && IsFeasible(f, options, *start)) {
+    cells.push_back(*start);
+    values.push_back(std::numeric_limits<double>::infinity());
+  }
   // Indices of the best `keep` entries of values, best first (ties: lower index first).
   auto top = [](const std::vector<double>& v, size_t keep) {
     std::vector<int> order(v.size());

@@ -158,26 +158,24 @@ TEST(SolveTagTest, WeakerReadsDecideBetweenMirroredPeaks) {
   EXPECT_EQ(with.status, TagStatus::kOk) << with.reason;
 }
 
-// The live round's failure (docs/sarfid.md, step 5): the robot parked 3.4 m from a tag (beyond
-// max_range_m), its arms turning, reads it for a minute 13.5 dB below its near pass, inside
-// the RSSI window. Those reads are half of the samples, so the tag's place is out of range of more
-// than 1 - feasible_fraction of them: infeasible, and the search returns a compromise with a low
-// NCC. The retry over the feasible volume of the strong reads finds the tag.
-TEST(SolveTagTest, FarParkedReadsDoNotMakeTheTagInfeasible) {
-  const Eigen::Vector3d tag(0.0, 0.6, 1.2);
+// The near pass of RotatingPass plus `n_parked` reads of the robot parked at x_parked_m (its arms
+// turning, reading up to max_range_m) 13.5 dB below the pass, inside the RSSI window (15 dB) and
+// outside the strong reads' (10 dB): the live round's parked reads (docs/sarfid.md, step 5).
+std::vector<Observation> PassAndParkedReads(const Eigen::Vector3d& tag, double x_parked_m,
+                                            double max_range_m, int n_parked) {
   std::mt19937 rng(11);
   std::vector<Observation> reads = SimulateTagReads(tag, RotatingPass(), &rng);
-  ASSERT_GT(reads.size(), 150u);
+  EXPECT_GT(reads.size(), 150u);
   SyntheticPass parked = RotatingPass();
   parked.speed_m_s = 0.0;
-  parked.x_start_m = -3.4;
+  parked.x_start_m = x_parked_m;
   parked.duration_s = 60.0;
-  parked.max_range_m = 5.0;
+  parked.max_range_m = max_range_m;
   parked.beam_half_angle_deg = 90.0;
-  parked.reads_per_tag = 200;
+  parked.reads_per_tag = n_parked;
   std::mt19937 same_offsets(11);  // the same per-(antenna, channel) phase offsets as the pass
   std::vector<Observation> far = SimulateTagReads(tag, parked, &same_offsets);
-  ASSERT_GT(far.size(), 150u);
+  EXPECT_GT(far.size(), 0.75 * n_parked);
   const double reference = RssiReference(reads);
   for (Observation& o : far) {
     o.t_s += 100.0;
@@ -185,49 +183,43 @@ TEST(SolveTagTest, FarParkedReadsDoNotMakeTheTagInfeasible) {
     EXPECT_GT((o.p_world_antenna - tag).norm(), SolverOptions().max_range_m);
     reads.push_back(o);
   }
-  // Inside the RSSI window (15 dB), outside the strong reads' (10 dB) of the whole read set.
   const double all_reference = RssiReference(reads);
-  ASSERT_GT(far.front().rssi_dbm, all_reference - SolverOptions().rssi_window_db);
-  ASSERT_LT(far.front().rssi_dbm, all_reference - SolverOptions().feasible_window_db);
-  SolverOptions no_retry;
+  EXPECT_GT(far.front().rssi_dbm, all_reference - SolverOptions().rssi_window_db);
+  EXPECT_LT(far.front().rssi_dbm, all_reference - SolverOptions().feasible_window_db);
+  return reads;
+}
+
+// The live round's failure: the robot parked 3.4 m from a tag (beyond max_range_m) reads it for a
+// minute. Those reads are half of the samples, so the tag's place is out of range of more than
+// 1 - feasible_fraction of them: infeasible, and the search returns a compromise with a low NCC.
+// The retry over the feasible volume of the strong reads finds the tag.
+TEST(SolveTagTest, FarParkedReadsDoNotMakeTheTagInfeasible) {
+  const Eigen::Vector3d tag(0.0, 0.6, 1.2);
+  const std::vector<Observation> reads = PassAndParkedReads(tag, -3.4, 5.0, 200);
+  // The search alone (the balanced-aperture passes, started from its estimate, can walk back to
+  // the tag: not what is tested here).
+  SolverOptions search;
+  search.balanced_aperture.enabled = false;
+  SolverOptions no_retry = search;
   no_retry.retry_below_quality = 0.0;
   const TagEstimate pulled = SolveTag(reads, no_retry);
   EXPECT_GT((pulled.p_world - tag).norm(), 0.10) << pulled.p_world.transpose();
   EXPECT_LT(pulled.quality, SolverOptions().retry_below_quality);
-  const TagEstimate est = SolveTag(reads, SolverOptions());
-  EXPECT_LT((est.p_world - tag).norm(), 0.03) << est.p_world.transpose();
-  EXPECT_GT(est.quality, 0.8);
-  EXPECT_EQ(est.status, TagStatus::kOk) << est.reason;
+  for (const SolverOptions& options : {search, SolverOptions()}) {
+    const TagEstimate est = SolveTag(reads, options);
+    EXPECT_LT((est.p_world - tag).norm(), 0.03) << est.p_world.transpose();
+    EXPECT_GT(est.quality, 0.8);
+    EXPECT_EQ(est.status, TagStatus::kOk) << est.reason;
+  }
 }
 
-// The same parked reads further away (7 m): no cell is in range of feasible_fraction of the
-// samples, and the search over every read finds nothing. A tag read 500 times must not end
-// insufficient: the feasible volume of the strong reads is searched (the live round's tag
-// E2801C...16, docs/sarfid.md).
+// The same parked reads further away (7 m), more of them: no cell is in range of
+// feasible_fraction of the samples, and the search over every read finds nothing. A tag read 500
+// times must not end insufficient: the feasible volume of the strong reads is searched (the live
+// round's tag E2801C...16, docs/sarfid.md).
 TEST(SolveTagTest, NoFeasibleCellIsSearchedAgainOnTheStrongReads) {
   const Eigen::Vector3d tag(0.0, 0.6, 1.2);
-  std::mt19937 rng(11);
-  std::vector<Observation> reads = SimulateTagReads(tag, RotatingPass(), &rng);
-  ASSERT_GT(reads.size(), 150u);
-  SyntheticPass parked = RotatingPass();
-  parked.speed_m_s = 0.0;
-  parked.x_start_m = -7.0;
-  parked.duration_s = 60.0;
-  parked.max_range_m = 8.5;
-  parked.beam_half_angle_deg = 90.0;
-  parked.reads_per_tag = 300;
-  std::mt19937 same_offsets(11);
-  std::vector<Observation> far = SimulateTagReads(tag, parked, &same_offsets);
-  ASSERT_GT(far.size(), 250u);
-  const double reference = RssiReference(reads);
-  for (Observation& o : far) {
-    o.t_s += 100.0;
-    o.rssi_dbm = reference - 13.5;
-    reads.push_back(o);
-  }
-  const double all_reference = RssiReference(reads);
-  ASSERT_GT(far.front().rssi_dbm, all_reference - SolverOptions().rssi_window_db);
-  ASSERT_LT(far.front().rssi_dbm, all_reference - SolverOptions().feasible_window_db);
+  const std::vector<Observation> reads = PassAndParkedReads(tag, -7.0, 8.5, 300);
   SolverOptions no_retry;
   no_retry.retry_below_quality = 0.0;
   const TagEstimate nothing = SolveTag(reads, no_retry);
@@ -238,6 +230,35 @@ TEST(SolveTagTest, NoFeasibleCellIsSearchedAgainOnTheStrongReads) {
   EXPECT_LT((est.p_world - tag).norm(), 0.03) << est.p_world.transpose();
   EXPECT_GT(est.quality, 0.8);
   EXPECT_EQ(est.n_reads, static_cast<int>(reads.size()));
+}
+
+// A re-solve's start point (SolveTag's start: the balanced-aperture passes give their previous
+// estimate) is kept at every level, whatever the coarse grid ranks it. A coarse grid that cannot
+// rank (6 coarse samples) with one kept cell and one swarm ends 20 cm off on a lobe; from the
+// start point 2.4 cm off the tag, the search ends on the tag (the live round's tag E2801C02...14:
+// a pass keeps 32 cells, and its coarse function ranked the peak's cell below them).
+TEST(SolveTagTest, TheStartPointIsKeptWhenTheCoarseGridMissesThePeak) {
+  const Eigen::Vector3d tag(0.05, 0.65, 1.2);
+  std::mt19937 rng(1);
+  const std::vector<Observation> reads = SimulateTagReads(tag, RotatingPass(), &rng);
+  SolverOptions options;
+  options.balanced_aperture.enabled = false;
+  options.retry_below_quality = 0.0;
+  options.coarse_max_samples = 6;
+  options.level_keep = 1;
+  options.pso_seeds = 1;
+  const Eigen::Vector3d start = tag + Eigen::Vector3d(0.01, -0.02, 0.01);
+  Box box;
+  box.min = start - Eigen::Vector3d::Constant(0.25);
+  box.max = start + Eigen::Vector3d::Constant(0.25);
+  const TagEstimate lost = SolveTag(reads, options, box);
+  EXPECT_GT((lost.p_world - tag).norm(), 0.10) << lost.p_world.transpose();
+  const TagEstimate est = SolveTag(reads, options, box, start);
+  EXPECT_LT((est.p_world - tag).norm(), 0.01) << est.p_world.transpose();
+  EXPECT_GT(est.quality, lost.quality);
+  // A start outside the box is not used.
+  const TagEstimate outside = SolveTag(reads, options, box, Eigen::Vector3d(5.0, 5.0, 5.0));
+  EXPECT_EQ(outside.p_world, lost.p_world);
 }
 
 // A tag passed close by: only 16 reads in the RSSI window (the closest ones), the others 18 dB

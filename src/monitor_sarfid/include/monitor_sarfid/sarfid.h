@@ -272,9 +272,12 @@ class MatchingFunction {
 };
 
 // Solves one tag. volume: the --volume box (optional). Deterministic for options.seed.
-// Reads weaker than the strongest by more than rssi_window_db are left out first.
+// Reads weaker than the strongest by more than rssi_window_db are left out first. start
+// (optional, if feasible): a point the search also starts from, kept at every coarse-to-fine
+// level whatever the coarse grid ranks it (a re-solve's previous estimate).
 TagEstimate SolveTag(const std::vector<Observation>& observations, const SolverOptions& options,
-                     const std::optional<Box>& volume = std::nullopt);
+                     const std::optional<Box>& volume = std::nullopt,
+                     const std::optional<Eigen::Vector3d>& start = std::nullopt);
 
 // The plain per-channel hologram baseline: raw reads, NCC per (antenna, channel), incoherent sum,
 // exhaustive grid over the box (1 cm, then hologram_step_m around the best 1 cm cell).
