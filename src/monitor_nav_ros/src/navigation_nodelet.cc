@@ -166,16 +166,17 @@ class NavigationNodelet : public nodelet::Nodelet {
     route_started_ = true;  // a goal takes over from a pending autostart
     monitor_nav::Pose2d pose;
     if (!Pose(&pose)) {
-      PublishStatus("rejected", "no pose of " + node_.base_frame + " in " + node_.map_frame);
+      PublishHeldStatus("rejected", "no pose of " + node_.base_frame + " in " + node_.map_frame);
       return;
     }
     if (!msg->header.frame_id.empty() && msg->header.frame_id != node_.map_frame) {
-      PublishStatus("rejected",
-                    "goal frame " + msg->header.frame_id + " is not " + node_.map_frame);
+      PublishHeldStatus("rejected",
+                        "goal frame " + msg->header.frame_id + " is not " + node_.map_frame);
       return;
     }
     navigator_->SetGoal({msg->pose.position.x, msg->pose.position.y, Yaw(msg->pose.orientation)},
                         pose);
+    hold_status_ = false;
     PublishFeedback();
     PublishPlan(navigator_->plan());
   }
@@ -184,8 +185,9 @@ class NavigationNodelet : public nodelet::Nodelet {
     navigator_->Cancel();
     if (route_follower_) {
       route_follower_.reset();
-      PublishStatus("canceled", "route");
+      PublishHeldStatus("canceled", "route");
     } else {
+      hold_status_ = false;
       PublishFeedback();
     }
     cmd_pub_.publish(geometry_msgs::Twist());
@@ -194,16 +196,17 @@ class NavigationNodelet : public nodelet::Nodelet {
   void OnRouteStart(const std_msgs::Empty::ConstPtr&) {
     route_started_ = true;
     if (!have_route_) {
-      PublishStatus("rejected", "no route_file");
+      PublishHeldStatus("rejected", "no route_file");
       return;
     }
     if (!have_map_) {
-      PublishStatus("aborted", "no map");
+      PublishHeldStatus("aborted", "no map");
       return;
     }
     navigator_->Cancel();
     route_follower_ = std::make_unique<monitor_nav::RouteFollower>(route_, route_options_, map_);
     route_follower_->Start();
+    hold_status_ = false;
   }
 
   void OnTimer(const ros::TimerEvent& ev) {
@@ -225,12 +228,13 @@ class NavigationNodelet : public nodelet::Nodelet {
       if (fb.state == monitor_nav::RouteState::kFinished ||
           fb.state == monitor_nav::RouteState::kFailed) {
         route_follower_.reset();
+        hold_status_ = true;  // "route finished" / "route failed" stays on the latched topic
       }
     } else {
       const auto before = navigator_->plan().size();
       if (have_pose) cmd = navigator_->Update(t, pose, scan_);
       navigator_->SetCurrentVelocity(cmd);
-      PublishFeedback();
+      if (!hold_status_) PublishFeedback();
       if (navigator_->plan().size() != before) PublishPlan(navigator_->plan());
       if (!monitor_nav::IsTerminal(navigator_->feedback().status) &&
           navigator_->feedback().status != monitor_nav::NavStatus::kIdle && !have_pose) {
@@ -249,6 +253,13 @@ class NavigationNodelet : public nodelet::Nodelet {
   void PublishFeedback() {
     const auto& fb = navigator_->feedback();
     PublishStatus(monitor_nav::NavStatusName(fb.status), fb.message);
+  }
+
+  // A status of the nodelet's own (a route's end, a rejected request): it stays on the latched
+  // topic, instead of the idle navigator's, until the next goal or route.
+  void PublishHeldStatus(const std::string& status, const std::string& message) {
+    hold_status_ = true;
+    PublishStatus(status, message);
   }
 
   void PublishStatus(const std::string& status, const std::string& message) {
@@ -282,6 +293,8 @@ class NavigationNodelet : public nodelet::Nodelet {
   monitor_nav::InventoryRoute route_;
   bool have_route_ = false, have_map_ = false, was_moving_ = false;
   bool have_scan_ = false, route_started_ = false;  // a scan arrived; a route was started
+  bool hold_status_ = false;  // the last status is the nodelet's own: not overwritten by the
+                              // navigator's until the next goal or route (PublishHeldStatus)
   monitor_map::OccupancyGrid map_;
   std::unique_ptr<monitor_nav::Navigator> navigator_;
   std::unique_ptr<monitor_nav::RouteFollower> route_follower_;

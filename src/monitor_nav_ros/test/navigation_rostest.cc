@@ -21,8 +21,10 @@
 #include <atomic>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -88,6 +90,26 @@ class NavigationRosTest : public ::testing::Test {
     g.pose.position.y = y;
     g.pose.orientation.w = 1.0;
     goal_pub_.publish(g);
+  }
+
+  // The first message a subscriber connecting now gets on the latched navigation/status (""
+  // when none came within `seconds`): what a late user (rviz, a round recorder) sees.
+  std::string LatchedStatus(double seconds = 10.0) {
+    auto latched = std::make_shared<std::pair<std::mutex, std::string>>();
+    ros::Subscriber late = nh_.subscribe<std_msgs::String>(
+        "navigation/status", 1, [latched](const std_msgs::String::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(latched->first);
+          if (latched->second.empty()) latched->second = m->data;
+        });
+    WaitFor(
+        [&] {
+          std::lock_guard<std::mutex> lock(latched->first);
+          return !latched->second.empty();
+        },
+        seconds);
+    late.shutdown();
+    std::lock_guard<std::mutex> lock(latched->first);
+    return latched->second;
   }
 
   bool StatusStartsWith(const std::string& prefix, double seconds = 10.0) {
@@ -162,6 +184,11 @@ TEST_F(NavigationRosTest, GoalInterface) {
   EXPECT_TRUE(StatusStartsWith("rejected: goal is not finite")) << status();
   route_pub_.publish(std_msgs::Empty());
   EXPECT_TRUE(StatusStartsWith("rejected: no route_file")) << status();
+  // The nodelet's own answer stays on the latched topic: the idle navigator's status does not
+  // replace it at the next tick (it did, one tick later), and a late subscriber still gets it.
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(status().rfind("rejected: no route_file", 0), 0u) << status();
+  EXPECT_EQ(LatchedStatus().rfind("rejected: no route_file", 0), 0u);
   EXPECT_EQ(last_v_, 0.0);
   EXPECT_EQ(last_w_, 0.0);
 

@@ -7,10 +7,10 @@
 // base rectangle (2 cm spacing, from /ground_truth/odom) as a second figure. The stale-scan case
 // sits between the simulator's scan (`scan_sim`) and the stack's `scan` and stops relaying it.
 // Every assertion is on sim time; wall-clock limits only end a test that would never finish.
-// The navigation status is a latched topic published on change: a terminal status ("route
-// finished", "succeeded") is followed one timer tick later by the next one ("idle" once the route
-// follower is gone), so the checks look for it in the history of every status received, not in the
-// latest one (polled every 50 ms of wall time, the latest missed a 0.1 s "route finished").
+// The navigation status is a latched topic published on change; the checks look for a route's or
+// goal's end in the history of every status received (polled every 50 ms of wall time, the latest
+// once missed a "route finished" that lasted one 0.1 s tick before the nodelet held it), and the
+// obstacle case checks that a late subscriber still gets "route finished".
 //
 // Private parameters: case (obstacle | stale | goal), scenario (file: the simulator's), relay_scan
 // (relay scan_sim -> scan; the stale case), sim_limit_s (sim time the case may take),
@@ -30,9 +30,11 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "monitor_nav/footprint.h"
@@ -256,6 +258,27 @@ TEST_F(SimNavigationTest, ObstacleOnRoute) {
       [&] { return !FirstStatusSince(0, route_end).empty() || truth_t_ - start_s > sim_limit_s_; },
       1500.0))
       << "status '" << nav_status_ << "' at sim " << truth_t_ - start_s << " s";
+  // The route's end stays on the latched topic (not replaced by the idle navigator's status): a
+  // subscriber connecting a second later still gets it.
+  ros::WallDuration(1.0).sleep();
+  auto latched = std::make_shared<std::pair<std::mutex, std::string>>();
+  ros::Subscriber late = nh_.subscribe<std_msgs::String>(
+      "navigation/status", 1, [latched](const std_msgs::String::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(latched->first);
+        if (latched->second.empty()) latched->second = m->data;
+      });
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        std::lock_guard<std::mutex> l(latched->first);
+        return !latched->second.empty();
+      },
+      30.0));
+  late.shutdown();
+  {
+    std::lock_guard<std::mutex> l(latched->first);
+    EXPECT_EQ(latched->second.rfind("route finished", 0), 0u)
+        << "late subscriber got '" << latched->second << "'";
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string end_status = FirstStatusSince(0, route_end);
   EXPECT_EQ(end_status.rfind("route finished", 0), 0u)
