@@ -459,31 +459,104 @@ Box FeasibleBox(const MatchingFunction& f, const SolverOptions& options,
   return box;
 }
 
-bool IsFeasible(const MatchingFunction& f, const SolverOptions& options, const Eigen::Vector3d& p) {
-  const auto& pos = f.feasible_positions();
-  const auto& dir = f.feasible_boresights();
-  const int n = static_cast<int>(pos.size());
-  if (n == 0) return false;
-  const int stride = std::max(1, n / 32);
-  const double cos_limit = std::cos(
-      std::min(kPi, (options.beam_half_angle_deg + options.beam_margin_deg) * kPi / 180.0));
+namespace {
+
+// IsFeasible's test, set up once for the many blocks of a search: the (up to 32) positions it
+// counts, in order, and the limits without a square root per position (the cone test
+// v.b >= cos_limit |v| squared; the sign of v.b kept).
+class FeasibilityTest {
+ public:
+  FeasibilityTest(const MatchingFunction& f, const SolverOptions& options) {
+    const auto& pos = f.feasible_positions();
+    const auto& dir = f.feasible_boresights();
+    const int n = static_cast<int>(pos.size());
+    const int stride = std::max(1, n / 32);
+    for (int i = 0; i < n; i += stride) {
+      pos_.push_back(pos[i]);
+      dir_.push_back(dir[i]);
+    }
+    const double theta =
+        std::min(kPi, (options.beam_half_angle_deg + options.beam_margin_deg) * kPi / 180.0);
+    const double cos_limit = std::cos(theta);
+    wide_ = cos_limit < 0.0;
+    cos2_ = cos_limit * cos_limit;
+    cos_theta_ = cos_limit;
+    sin_theta_ = std::sin(theta);
+    r2_ = options.max_range_m * options.max_range_m;
+    needed_ = options.feasible_fraction * static_cast<double>(pos_.size()) - 1e-9;
+  }
+
   // Decided as soon as the count of positions seeing p reaches the threshold, or can no longer
   // reach it (same answer as counting all of them).
-  const int total = (n + stride - 1) / stride;
-  const double needed = options.feasible_fraction * total - 1e-9;
-  int inside = 0, seen = 0;
-  for (int i = 0; i < n; i += stride) {
-    if (inside >= needed) return true;
-    if (inside + (total - seen) < needed) return false;
-    ++seen;
-    const Eigen::Vector3d v = p - pos[i];
-    const double d2 = v.squaredNorm();
-    if (d2 > options.max_range_m * options.max_range_m) continue;
-    const double d = std::sqrt(d2);
-    if (d > 1e-9 && v.dot(dir[i]) < cos_limit * d) continue;
-    ++inside;
+  bool operator()(const Eigen::Vector3d& p) const {
+    const int total = static_cast<int>(pos_.size());
+    if (total == 0) return false;
+    int inside = 0;
+    for (int i = 0; i < total; ++i) {
+      if (inside >= needed_) return true;
+      if (inside + (total - i) < needed_) return false;
+      const Eigen::Vector3d v = p - pos_[i];
+      const double d2 = v.squaredNorm();
+      if (d2 > r2_) continue;
+      if (d2 > 1e-18) {
+        const double dot = v.dot(dir_[i]);
+        // dot >= cos_limit * sqrt(d2)
+        const bool in_beam =
+            wide_ ? dot >= 0.0 || dot * dot <= cos2_ * d2 : dot >= 0.0 && dot * dot >= cos2_ * d2;
+        if (!in_beam) continue;
+      }
+      ++inside;
+    }
+    return inside >= needed_;
   }
-  return inside >= needed;
+
+  // For every point within rho of c at once: -1 when operator() rejects each of them, +1 when it
+  // accepts each of them, 0 when it cannot tell. Bounds on the count of positions: one that sees
+  // some point of the sphere (upper bound), one that sees all of them (lower bound). Seen from a
+  // position at distance d > rho, the sphere spans delta = asin(rho / d) around the direction of
+  // c: some point is in the cone of half angle theta iff angle(c) <= theta + delta, all are iff
+  // angle(c) <= theta - delta. Margins keep rounding on the side of "cannot tell".
+  int Classify(const Eigen::Vector3d& c, double rho) const {
+    const int total = static_cast<int>(pos_.size());
+    if (total == 0) return -1;
+    const double r = std::sqrt(r2_), eps = 1e-9;
+    int may = 0, sure = 0;
+    for (int i = 0; i < total; ++i) {
+      const Eigen::Vector3d v = c - pos_[i];
+      const double d = v.norm();
+      if (d - rho > r + eps) continue;  // out of range of the whole sphere
+      if (d <= rho + eps) {             // the sphere holds the position: some point sees it
+        ++may;
+        continue;
+      }
+      const double sin_delta = rho / d, cos_delta = std::sqrt(1.0 - sin_delta * sin_delta);
+      const double cos_angle = v.dot(dir_[i]) / d;
+      // theta + delta >= pi only for theta >= pi / 2 (delta <= pi / 2).
+      const bool past_pi = cos_theta_ <= 0.0 && sin_delta >= sin_theta_;
+      if (past_pi || cos_angle >= cos_theta_ * cos_delta - sin_theta_ * sin_delta - 1e-12) ++may;
+      // theta - delta >= 0; then cos(theta - delta).
+      const bool cone_left = cos_theta_ <= 0.0 || sin_delta <= sin_theta_;
+      if (d + rho <= r - eps && cone_left &&
+          cos_angle >= cos_theta_ * cos_delta + sin_theta_ * sin_delta + 1e-12) {
+        ++sure;
+      }
+    }
+    if (may < needed_) return -1;
+    if (sure >= needed_) return 1;
+    return 0;
+  }
+
+ private:
+  std::vector<Eigen::Vector3d> pos_, dir_;
+  bool wide_ = false;  // the widened beam is wider than a half space (cos_limit < 0)
+  double cos2_ = 0.0, r2_ = 0.0, needed_ = 0.0;
+  double cos_theta_ = 1.0, sin_theta_ = 0.0;  // of the widened beam's half angle
+};
+
+}  // namespace
+
+bool IsFeasible(const MatchingFunction& f, const SolverOptions& options, const Eigen::Vector3d& p) {
+  return FeasibilityTest(f, options)(p);
 }
 
 namespace {
@@ -678,16 +751,41 @@ struct FeasibleBlocks {
   std::vector<Eigen::Vector3d> centres;
 };
 
+// hierarchical: chunks of kChunk^3 blocks are first classified at once (FeasibilityTest::
+// Classify), and only the blocks of the chunks it cannot tell are tested one by one; the same
+// blocks, in the same order, as testing every block (test FeasibleBlocksAreThoseOfTheBlockTest).
 FeasibleBlocks FindFeasibleBlocks(const MatchingFunction& f, const SolverOptions& options,
-                                  const Box& box) {
+                                  const Box& box, bool hierarchical = true) {
+  constexpr int kChunk = 4;
   const Grid blocks = MakeGrid(box, std::max(options.feasibility_step_m, options.coarse_step_m));
+  const FeasibilityTest feasible(f, options);
   FeasibleBlocks out;
   out.cell = blocks.cell;
+  Eigen::Vector3i chunks;
+  for (int a = 0; a < 3; ++a) chunks[a] = (blocks.n[a] + kChunk - 1) / kChunk;
+  std::vector<int> state(static_cast<size_t>(chunks.prod()), 0);
+  if (hierarchical) {
+    for (int ci = 0; ci < chunks[0]; ++ci) {
+      for (int cj = 0; cj < chunks[1]; ++cj) {
+        for (int ck = 0; ck < chunks[2]; ++ck) {
+          // The sphere around the centres of the chunk's blocks.
+          const Eigen::Vector3d first = blocks.Center(ci * kChunk, cj * kChunk, ck * kChunk);
+          const Eigen::Vector3d last = blocks.Center(std::min(blocks.n[0], (ci + 1) * kChunk) - 1,
+                                                     std::min(blocks.n[1], (cj + 1) * kChunk) - 1,
+                                                     std::min(blocks.n[2], (ck + 1) * kChunk) - 1);
+          state[(ci * chunks[1] + cj) * chunks[2] + ck] =
+              feasible.Classify(0.5 * (first + last), 0.5 * (last - first).norm());
+        }
+      }
+    }
+  }
   for (int i = 0; i < blocks.n[0]; ++i) {
     for (int j = 0; j < blocks.n[1]; ++j) {
       for (int k = 0; k < blocks.n[2]; ++k) {
+        const int chunk = state[((i / kChunk) * chunks[1] + j / kChunk) * chunks[2] + k / kChunk];
+        if (chunk < 0) continue;
         const Eigen::Vector3d p = blocks.Center(i, j, k);
-        if (IsFeasible(f, options, p)) out.centres.push_back(p);
+        if (chunk > 0 || feasible(p)) out.centres.push_back(p);
       }
     }
   }
@@ -713,6 +811,12 @@ void AppendCells(const Eigen::Vector3d& centre, const Eigen::Vector3d& block,
 }
 
 }  // namespace
+
+std::vector<Eigen::Vector3d> FeasibleBlockCentres(const MatchingFunction& f,
+                                                  const SolverOptions& options, const Box& box,
+                                                  bool hierarchical) {
+  return FindFeasibleBlocks(f, options, box, hierarchical).centres;
+}
 
 Eigen::Vector3d ExhaustiveGridSearch(const MatchingFunction& f, const SolverOptions& options,
                                      const Box& box, double step_m, double* best_value,

@@ -261,6 +261,43 @@ TEST(SolveTagTest, TheStartPointIsKeptWhenTheCoarseGridMissesThePeak) {
   EXPECT_EQ(outside.p_world, lost.p_world);
 }
 
+// The search's feasible blocks, found chunk by chunk with bounds on the count of positions, are
+// exactly those of testing every block: a rotating pass, the pass with parked reads, fixed
+// antennas, a beam widened past a half space, a short range, and a box fixed on one axis.
+TEST(FeasibleBlocksTest, FeasibleBlocksAreThoseOfTheBlockTest) {
+  const Eigen::Vector3d tag(0.0, 0.6, 1.2);
+  std::mt19937 rng(5);
+  const std::vector<Observation> pass = SimulateTagReads(tag, RotatingPass(), &rng);
+  const std::vector<Observation> fixed = SimulateTagReads(tag, FixedPass(), &rng);
+  const std::vector<Observation> parked = PassAndParkedReads(tag, -3.4, 5.0, 200);
+  SolverOptions wide;
+  wide.beam_margin_deg = 60.0;  // 112.5 deg half angle
+  SolverOptions short_range;
+  short_range.max_range_m = 0.8;
+  SolverOptions fine;
+  fine.feasibility_step_m = 0.1;
+  Box big;
+  big.min = Eigen::Vector3d(-4.0, -3.5, -2.0);
+  big.max = Eigen::Vector3d(4.0, 4.0, 4.5);
+  Box plane = big;
+  plane.min.z() = plane.max.z() = 1.2;
+  size_t total = 0, cases = 0;
+  for (const auto* reads : {&pass, &fixed, &parked}) {
+    for (const SolverOptions& options : {SolverOptions(), wide, short_range, fine}) {
+      const MatchingFunction f(*reads, options);
+      for (const Box& box : {big, plane, FeasibleBox(f, options, std::nullopt)}) {
+        const auto chunked = FeasibleBlockCentres(f, options, box);
+        const auto each = FeasibleBlockCentres(f, options, box, /*hierarchical=*/false);
+        ASSERT_EQ(chunked.size(), each.size()) << "case " << cases;
+        for (size_t i = 0; i < each.size(); ++i) ASSERT_EQ(chunked[i], each[i]) << "case " << cases;
+        total += each.size();
+        ++cases;
+      }
+    }
+  }
+  EXPECT_GT(total, 1000u);  // the cases have feasible blocks to compare
+}
+
 // A tag passed close by: only 16 reads in the RSSI window (the closest ones), the others 18 dB
 // weaker. Fewer than min_window_reads: solved on the reads of the resolve window; the status
 // insufficient is still decided on the window (min_reads).

@@ -292,6 +292,14 @@ Box FeasibleBox(const MatchingFunction& f, const SolverOptions& options,
 // Whether p is inside the widened beam and range of at least feasible_fraction of the positions.
 bool IsFeasible(const MatchingFunction& f, const SolverOptions& options, const Eigen::Vector3d& p);
 
+// The centres of the blocks of `box` (feasibility_step_m, or coarse_step_m if larger) whose centre
+// IsFeasible accepts, in the order the search uses. hierarchical: chunks of blocks decided at once
+// where bounds on the count of positions allow (the default, what the search does); false: every
+// block tested (the reference: the same centres).
+std::vector<Eigen::Vector3d> FeasibleBlockCentres(const MatchingFunction& f,
+                                                  const SolverOptions& options, const Box& box,
+                                                  bool hierarchical = true);
+
 // Exhaustive grid search of f over a box with the given step (the reference of the speed
 // benchmark), with check_feasible over the solver's feasible blocks (IsFeasible at the centre of
 // each block of feasibility_step_m) cut into cells of about step_m. Single-precision evaluation.
