@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Benchmark of the mapping nodelet (docs/BENCHMARKS_slamros.md): a simulated mapping session
-# (launch/sim_mapping_session.launch) on its own ROS master, then ~status, ~finish_session and
-# ~save, and an evaluation of the saved grid and inventory against the simulator's ground truth.
+# (launch/sim_mapping_session.launch) on its own ROS master (a private roscore on --port, started
+# and stopped by scripts/ros_bench_common.sh), then ~status, ~finish_session and ~save, and an
+# evaluation of the saved grid and inventory against the simulator's ground truth.
 #   scripts/bench_slamros.sh [--scenario A] [--rgbd true|false] [--port 11877] [--out DIR]
 #                            [--end-clock 445] [--params-dir DIR]
 # Prints the nodelet's ~status line (time per keyframe, appearance loops, cloud and OctoMap
@@ -33,12 +34,13 @@ set +u
 source "$root/scripts/env.sh"
 rospack find monitor_slam_ros > /dev/null 2>&1 || monitor_source_ws
 set +u
-export ROS_MASTER_URI=http://localhost:$port
-roslaunch -p "$port" "$root/launch/sim_mapping_session.launch" scenario:="$scenario" rgbd:="$rgbd" \
+source "$root/scripts/ros_bench_common.sh"  # private roscore; stopped with the launch on exit
+ros_bench_start_roscore "$port" "$out/roscore.log"
+roslaunch "$root/launch/sim_mapping_session.launch" scenario:="$scenario" rgbd:="$rgbd" \
   params_dir:="$params_dir" database_file:="$out/map.db" inventory_file:="$out/tags.csv" \
   > "$out/launch.log" 2>&1 &
 pid=$!
-trap 'kill -INT $pid 2>/dev/null || true' EXIT
+ros_bench_track $pid
 start=$(date +%s)
 sleep 20
 until [ "$(timeout 10 rostopic echo -n 1 /clock/clock/secs 2>/dev/null | head -1)" -ge "$end_clock" ] 2>/dev/null; do
@@ -50,8 +52,7 @@ echo "session: $(( $(date +%s) - start )) s wall to sim clock $end_clock s"
 rosservice call /slam/finish_session | tee "$out/finish.txt"
 rosservice call /slam/save | tee "$out/save.txt"
 rosservice call /slam/status | tee "$out/status.txt"
-kill -INT $pid; wait $pid || true
-trap - EXIT
+ros_bench_stop
 # Ground truth of the same scenario (the map and the tags do not depend on the run).
 "$root/scripts/sim_export" --scenario "$params_dir/scenarios/shop_$scenario.yaml" \
   --out "$out/truth" --duration 1 --params "$params_dir/sim.yaml" --robot "$params_dir/robot.yaml" \
