@@ -8,7 +8,13 @@
 #   ros_bench_track PID              a process of the bench (a node, a roslaunch) to stop before the
 #                                    master
 #   ros_bench_stop                   SIGINT to the tracked processes (the last tracked first), then
-#                                    to the master, waiting for each; nothing left to stop after it
+#                                    to the master, waiting for each; nothing left to stop after it.
+#                                    A process still there 20 s after SIGINT gets SIGTERM, 5 s
+#                                    later SIGKILL: a node started in the background of this
+#                                    non-interactive shell ignores SIGINT until ros::init installs
+#                                    its handler, so a SIGINT sent during its start-up (the bench
+#                                    failed at once, e.g. on a bad argument) was lost and the wait
+#                                    never ended
 # Sourcing it sets an EXIT trap that calls ros_bench_stop, so nothing outlives the bench. The caller
 # has sourced scripts/env.sh (Debian's python3, ROS_HOME) and a workspace.
 
@@ -37,16 +43,33 @@ ros_bench_track() {
   ros_bench_pids+=("$1")
 }
 
+# True while the process runs (not gone, not a zombie).
+ros_bench_alive() {
+  local stat
+  stat=$(ps -o stat= -p "$1" 2>/dev/null) && [ "${stat#Z}" = "$stat" ]
+}
+
+# Stops one child process: SIGINT, then SIGTERM after 20 s, SIGKILL 5 s later; waits for it.
+ros_bench_stop_pid() {
+  local pid=$1 sig tries _
+  for sig in INT TERM KILL; do
+    kill -"$sig" "$pid" 2>/dev/null || break  # already gone
+    [ "$sig" = INT ] && tries=100 || tries=25
+    for _ in $(seq "$tries"); do
+      ros_bench_alive "$pid" || break 2
+      sleep 0.2
+    done
+  done
+  wait "$pid" 2>/dev/null || true
+}
+
 ros_bench_stop() {
-  local i pid
+  local i
   for (( i = ${#ros_bench_pids[@]} - 1; i >= 0; i-- )); do
-    pid=${ros_bench_pids[i]}
-    kill -INT "$pid" 2>/dev/null && wait "$pid" 2>/dev/null || true
+    ros_bench_stop_pid "${ros_bench_pids[i]}"
   done
   ros_bench_pids=()
-  if [ -n "$ros_bench_core_pid" ]; then
-    kill -INT "$ros_bench_core_pid" 2>/dev/null && wait "$ros_bench_core_pid" 2>/dev/null || true
-  fi
+  if [ -n "$ros_bench_core_pid" ]; then ros_bench_stop_pid "$ros_bench_core_pid"; fi
   ros_bench_core_pid=""
 }
 
