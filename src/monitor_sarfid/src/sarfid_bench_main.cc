@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <initializer_list>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -26,6 +27,7 @@
 #include "monitor_common/command_line.h"
 #include "monitor_common/csv.h"
 #include "monitor_common/options.h"
+#include "monitor_common/tool_main.h"
 #include "monitor_sarfid/offline.h"
 #include "monitor_sarfid/sarfid.h"
 #include "monitor_sarfid/synthetic.h"
@@ -498,60 +500,61 @@ int PaperSim(const std::string& fixed_dir, const std::string& rotating_dir,
   return 0;
 }
 
-int Usage() {
-  std::cerr
-      << "usage: sarfid_bench real --gt GT.csv --conv DIR [--params F.yaml] [--verbose 1]\n"
-         "       sarfid_bench speed [--tags N] [--exhaustive N] [--params F.yaml] [--verbose 1]\n"
-         "       sarfid_bench sim --dir DIR [--exhaustive 0|1] [--params F.yaml] [--verbose 1]\n"
-         "                        [--epc EPC,EPC...]  (only those tags)\n"
-         "       sarfid_bench paper\n";
-  return 2;
+constexpr const char* kUsage =
+    "usage: sarfid_bench real --gt GT.csv --conv DIR [--params F.yaml] [--verbose 1]\n"
+    "       sarfid_bench speed [--tags N] [--exhaustive N] [--params F.yaml] [--verbose 1]\n"
+    "       sarfid_bench sim --dir DIR [--exhaustive 0|1] [--params F.yaml] [--verbose 1]\n"
+    "                        [--epc EPC,EPC...]  (only those tags)\n"
+    "       sarfid_bench paper\n"
+    "       sarfid_bench paper-sim --fixed DIR --rotating DIR [--params F.yaml]";
+
+// The flags a mode needs, as a usage error naming the first one missing.
+void Require(const monitor_common::ParsedArgs& args, const std::string& mode,
+             std::initializer_list<const char*> flags) {
+  for (const char* f : flags) {
+    if (!args.Has(f)) throw monitor_common::UsageError(mode + " needs " + f);
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return Usage();
-  const std::string mode = argv[1];
-  monitor_common::ParsedArgs args;
-  try {
-    // argv + 1: the mode takes the place of the program name.
-    args = monitor_common::ParseArgs(argc - 1, argv + 1,
-                                     {"--gt", "--conv", "--params", "--verbose", "--tags",
-                                      "--exhaustive", "--dir", "--fixed", "--rotating", "--epc"});
-  } catch (const monitor_common::UsageError& e) {
-    std::cerr << "sarfid_bench: " << e.what() << "\n";
-    return Usage();
-  }
-  if (args.help()) return Usage();
-  try {
-    SarfidOptions options;
-    if (args.Has("--params")) {
-      options = monitor_common::OptionsFromYamlFile<SarfidOptions>(args.Get("--params"));
-    }
-    if (mode == "real") {
-      if (!args.Has("--gt") || !args.Has("--conv")) return Usage();
-      return Real(args.Get("--gt"), args.Get("--conv"), options, args.Get("--verbose") == "1");
-    }
-    if (mode == "speed") {
-      return Speed(std::stoi(args.Get("--tags", "100")), std::stoi(args.Get("--exhaustive", "5")),
-                   options, args.Get("--verbose") == "1");
-    }
-    if (mode == "sim") {
-      if (!args.Has("--dir")) return Usage();
-      std::string epcs = args.Get("--epc", "");
-      for (char& c : epcs) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-      return Sim(args.Get("--dir"), args.Get("--exhaustive") == "1", args.Get("--verbose") == "1",
-                 options, epcs);
-    }
-    if (mode == "paper") return Paper();
-    if (mode == "paper-sim") {
-      if (!args.Has("--fixed") || !args.Has("--rotating")) return Usage();
-      return PaperSim(args.Get("--fixed"), args.Get("--rotating"), options);
-    }
-    return Usage();
-  } catch (const std::exception& e) {
-    std::cerr << "sarfid_bench: " << e.what() << std::endl;
-    return 1;
-  }
+  // The mode comes first and takes the place of the program name for the flags (argv + 1);
+  // without one (no argument, or a flag first: --help) the command line is parsed as it is.
+  const bool has_mode = argc >= 2 && argv[1][0] != '-';
+  const std::string mode = has_mode ? argv[1] : "";
+  return monitor_common::RunTool(
+      {"sarfid_bench",
+       kUsage,
+       {"--gt", "--conv", "--params", "--verbose", "--tags", "--exhaustive", "--dir", "--fixed",
+        "--rotating", "--epc"}},
+      has_mode ? argc - 1 : argc, has_mode ? argv + 1 : argv,
+      [&](const monitor_common::ParsedArgs& args) {
+        SarfidOptions options;
+        if (args.Has("--params")) {
+          options = monitor_common::OptionsFromYamlFile<SarfidOptions>(args.Get("--params"));
+        }
+        const bool verbose = args.Get("--verbose") == "1";
+        if (mode == "real") {
+          Require(args, mode, {"--gt", "--conv"});
+          return Real(args.Get("--gt"), args.Get("--conv"), options, verbose);
+        }
+        if (mode == "speed") {
+          return Speed(std::stoi(args.Get("--tags", "100")),
+                       std::stoi(args.Get("--exhaustive", "5")), options, verbose);
+        }
+        if (mode == "sim") {
+          Require(args, mode, {"--dir"});
+          std::string epcs = args.Get("--epc", "");
+          for (char& c : epcs) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+          return Sim(args.Get("--dir"), args.Get("--exhaustive") == "1", verbose, options, epcs);
+        }
+        if (mode == "paper") return Paper();
+        if (mode == "paper-sim") {
+          Require(args, mode, {"--fixed", "--rotating"});
+          return PaperSim(args.Get("--fixed"), args.Get("--rotating"), options);
+        }
+        throw monitor_common::UsageError(mode.empty() ? "a mode is required"
+                                                      : "unknown mode '" + mode + "'");
+      });
 }
