@@ -944,11 +944,13 @@ TagEstimate SolveTag(const std::vector<Observation>& all_observations, const Sol
   // passes, inside the RSSI window; when those reads are more than 1 - feasible_fraction of the
   // samples, the tag's place is out of their range and infeasible: the search returns a
   // compromise (NCC 0.4-0.5), or, when no cell is in range of enough samples, nothing.
-  const double strong_min_rssi = FeasibleMinRssi(all_observations, options);
   const bool poor =
       est.status != TagStatus::kInsufficient && est.quality < options.retry_below_quality;
-  if (options.method != "hologram" && options.retry_below_quality > 0.0 && (poor || infeasible) &&
-      std::isfinite(strong_min_rssi)) {
+  const double strong_min_rssi =
+      options.method != "hologram" && options.retry_below_quality > 0.0 && (poor || infeasible)
+          ? FeasibleMinRssi(all_observations, options)
+          : -std::numeric_limits<double>::infinity();  // no retry
+  if (std::isfinite(strong_min_rssi)) {
     TagEstimate retry =
         SolveOnVolume(all_observations, options, volume, strong_min_rssi, start, nullptr);
     const int evaluations = est.evaluations + retry.evaluations;
@@ -970,11 +972,23 @@ TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
                           double feasible_min_rssi, const std::optional<Eigen::Vector3d>& start,
                           bool* infeasible) {
   if (infeasible) *infeasible = false;
-  std::vector<Observation> observations = StrongReads(all_observations, options.rssi_window_db);
+  // The reads of the RSSI window, or of the wider resolve window when the former are few
+  // (SolverReads); whether the tag is insufficient is decided on the RSSI window's reads.
+  bool widened = false;
+  std::vector<Observation> observations = SolverReads(all_observations, options, &widened);
   // A calibrated phase centre (docs/sarfid.md): every pose moved along its boresight.
-  for (auto& o : observations)
-    o.p_world_antenna += options.phase_center_offset_m * o.boresight_world;
-  TagEstimate est = Describe(observations);
+  auto move_phase_centre = [&](std::vector<Observation>* reads) {
+    for (auto& o : *reads) o.p_world_antenna += options.phase_center_offset_m * o.boresight_world;
+  };
+  move_phase_centre(&observations);
+  TagEstimate est;
+  if (widened) {
+    std::vector<Observation> window = StrongReads(all_observations, options.rssi_window_db);
+    move_phase_centre(&window);
+    est = Describe(window);
+  } else {
+    est = Describe(observations);
+  }
   if (options.method == "hologram") {
     if (!volume) return Insufficient(est, "hologram needs a volume box");
     return SolveTagHologram(all_observations, options, *volume);
@@ -984,12 +998,7 @@ TagEstimate SolveOnVolume(const std::vector<Observation>& all_observations,
   }
   if (est.aperture.maxCoeff() < options.min_aperture_m)
     return Insufficient(est, "aperture too small");
-  // Few reads in the window: the reads of the wider resolve window (SolverReads). Whether the tag
-  // is insufficient stays decided on the RSSI window.
-  bool widened = false;
-  if (std::vector<Observation> wider = SolverReads(all_observations, options, &widened); widened) {
-    for (auto& o : wider) o.p_world_antenna += options.phase_center_offset_m * o.boresight_world;
-    observations.swap(wider);
+  if (widened) {  // the tag is described by the reads it is solved on
     const TagEstimate described = Describe(observations);
     est.n_reads = described.n_reads;
     est.n_antennas = described.n_antennas;
