@@ -21,13 +21,15 @@
 #include <atomic>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <mutex>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "latched_string.h"
+
 namespace {
+
+using monitor_nav_ros_test::FirstLatchedString;
 
 class NavigationRosTest : public ::testing::Test {
  protected:
@@ -90,26 +92,6 @@ class NavigationRosTest : public ::testing::Test {
     g.pose.position.y = y;
     g.pose.orientation.w = 1.0;
     goal_pub_.publish(g);
-  }
-
-  // The first message a subscriber connecting now gets on the latched navigation/status (""
-  // when none came within `seconds`): what a late user (rviz, a round recorder) sees.
-  std::string LatchedStatus(double seconds = 10.0) {
-    auto latched = std::make_shared<std::pair<std::mutex, std::string>>();
-    ros::Subscriber late = nh_.subscribe<std_msgs::String>(
-        "navigation/status", 1, [latched](const std_msgs::String::ConstPtr& m) {
-          std::lock_guard<std::mutex> lock(latched->first);
-          if (latched->second.empty()) latched->second = m->data;
-        });
-    WaitFor(
-        [&] {
-          std::lock_guard<std::mutex> lock(latched->first);
-          return !latched->second.empty();
-        },
-        seconds);
-    late.shutdown();
-    std::lock_guard<std::mutex> lock(latched->first);
-    return latched->second;
   }
 
   bool StatusStartsWith(const std::string& prefix, double seconds = 10.0) {
@@ -188,7 +170,8 @@ TEST_F(NavigationRosTest, GoalInterface) {
   // replace it at the next tick (it did, one tick later), and a late subscriber still gets it.
   ros::WallDuration(0.5).sleep();
   EXPECT_EQ(status().rfind("rejected: no route_file", 0), 0u) << status();
-  EXPECT_EQ(LatchedStatus().rfind("rejected: no route_file", 0), 0u);
+  EXPECT_EQ(FirstLatchedString(nh_, "navigation/status", 10.0).rfind("rejected: no route_file", 0),
+            0u);
   EXPECT_EQ(last_v_, 0.0);
   EXPECT_EQ(last_w_, 0.0);
 

@@ -30,18 +30,19 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "latched_string.h"
 #include "monitor_nav/footprint.h"
 #include "monitor_sim/scenario.h"
 #include "monitor_sim/world.h"
 
 namespace {
+
+using monitor_nav_ros_test::FirstLatchedString;
 
 // An obstacle as the simulator's markers show it (present while its last marker was ADD).
 struct SeenObstacle {
@@ -261,24 +262,8 @@ TEST_F(SimNavigationTest, ObstacleOnRoute) {
   // The route's end stays on the latched topic (not replaced by the idle navigator's status): a
   // subscriber connecting a second later still gets it.
   ros::WallDuration(1.0).sleep();
-  auto latched = std::make_shared<std::pair<std::mutex, std::string>>();
-  ros::Subscriber late = nh_.subscribe<std_msgs::String>(
-      "navigation/status", 1, [latched](const std_msgs::String::ConstPtr& m) {
-        std::lock_guard<std::mutex> lock(latched->first);
-        if (latched->second.empty()) latched->second = m->data;
-      });
-  ASSERT_TRUE(WaitFor(
-      [&] {
-        std::lock_guard<std::mutex> l(latched->first);
-        return !latched->second.empty();
-      },
-      30.0));
-  late.shutdown();
-  {
-    std::lock_guard<std::mutex> l(latched->first);
-    EXPECT_EQ(latched->second.rfind("route finished", 0), 0u)
-        << "late subscriber got '" << latched->second << "'";
-  }
+  const std::string late = FirstLatchedString(nh_, "navigation/status", 30.0);
+  EXPECT_EQ(late.rfind("route finished", 0), 0u) << "late subscriber got '" << late << "'";
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string end_status = FirstStatusSince(0, route_end);
   EXPECT_EQ(end_status.rfind("route finished", 0), 0u)
