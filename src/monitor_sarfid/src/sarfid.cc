@@ -253,9 +253,12 @@ MatchingFunction::MatchingFunction(const std::vector<Observation>& observations,
     i = end;
   }
   seq_begin_.push_back(static_cast<int>(x_.size()));
-  if (static_cast<int>(feasible_positions_.size()) < options.min_positions) {
-    feasible_positions_ = positions_;
-    feasible_boresights_ = boresights_;
+  // Every sample (empty: the accessors give positions_ / boresights_) when all of them define the
+  // volume, or when fewer than min_positions would.
+  if (feasible_positions_.size() == positions_.size() ||
+      static_cast<int>(feasible_positions_.size()) < options.min_positions) {
+    feasible_positions_.clear();
+    feasible_boresights_.clear();
   }
   c_ = c0_;
   s_ = s0_;

@@ -242,8 +242,12 @@ class MatchingFunction {
   const std::vector<Eigen::Vector3d>& positions() const { return positions_; }
   const std::vector<Eigen::Vector3d>& boresights() const { return boresights_; }
   // The samples that define the feasible volume (FeasibleBox, IsFeasible).
-  const std::vector<Eigen::Vector3d>& feasible_positions() const { return feasible_positions_; }
-  const std::vector<Eigen::Vector3d>& feasible_boresights() const { return feasible_boresights_; }
+  const std::vector<Eigen::Vector3d>& feasible_positions() const {
+    return feasible_positions_.empty() ? positions_ : feasible_positions_;
+  }
+  const std::vector<Eigen::Vector3d>& feasible_boresights() const {
+    return feasible_boresights_.empty() ? boresights_ : feasible_boresights_;
+  }
 
  private:
   double EvaluateImpl(const Eigen::Vector3d& p, const std::vector<int>& begin,
@@ -263,7 +267,7 @@ class MatchingFunction {
   std::vector<double> cseq_k_;
   std::vector<double> cx_, cy_, cz_, cc_, cs_, cw_;  // coarse subsample
   std::vector<Eigen::Vector3d> positions_, boresights_;
-  std::vector<Eigen::Vector3d> feasible_positions_, feasible_boresights_;
+  std::vector<Eigen::Vector3d> feasible_positions_, feasible_boresights_;  // empty: every sample
   int dropped_reads_ = 0;
   PackedSamples packed_, packed_coarse_;  // current (robust) weights; coarse subsample
   void Pack(const std::vector<int>& begin, const std::vector<double>& seq_k, const double* x,
