@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <string>
+#include <vector>
+
 namespace monitor_common {
 namespace {
 
@@ -33,6 +37,33 @@ TEST(CommandLineTest, Errors) {
   EXPECT_EQ(ErrorOf({"--out", "x"}), "--in is required");
   EXPECT_EQ(ErrorOf({"--in", "a", "--in", "b"}), "--in is given twice");
   EXPECT_EQ(ErrorOf({"--help"}), "");  // help skips the required check
+}
+
+TEST(CommandLineTest, NumbersAreCheckedWithTheFlagInTheMessage) {
+  std::vector<const char*> argv = {"tool",  "--rate", "2000.5", "--tags", "200",
+                                   "--bad", "12x",    "--nan",  "nan"};
+  const ParsedArgs a = ParseArgs(static_cast<int>(argv.size()), const_cast<char**>(argv.data()),
+                                 {"--rate", "--tags", "--bad", "--nan", "--unused"});
+  EXPECT_EQ(a.Number("--rate", 1.0, 0.0, 1e6), 2000.5);
+  EXPECT_EQ(a.Number("--unused", 7.5), 7.5);
+  EXPECT_EQ(a.Integer("--tags", 1, 1, 1000), 200);
+  EXPECT_EQ(a.Integer("--unused", 3), 3);
+  auto error = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error([&] { a.Number("--bad", 0.0, 0.0, 100.0); }),
+            "--bad: expected a number in [0, 100] (got '12x')");
+  EXPECT_EQ(error([&] { a.Number("--nan", 0.0); }), "--nan: expected a number (got 'nan')");
+  EXPECT_EQ(error([&] { a.Number("--rate", 0.0, 0.0, 1000.0); }),
+            "--rate: expected a number in [0, 1000] (got '2000.5')");
+  EXPECT_EQ(error([&] { a.Integer("--rate", 0); }).rfind("--rate: expected a whole number", 0), 0u);
+  EXPECT_EQ(error([&] { a.Integer("--tags", 0, 1, 100); }),
+            "--tags: expected a whole number in [1, 100] (got '200')");
 }
 
 TEST(CommandLineTest, RosArgumentsAreSkipped) {

@@ -540,8 +540,8 @@ int main(int argc, char** argv) {
           return Real(args.Get("--gt"), args.Get("--conv"), options, verbose);
         }
         if (mode == "speed") {
-          return Speed(std::stoi(args.Get("--tags", "100")),
-                       std::stoi(args.Get("--exhaustive", "5")), options, verbose);
+          return Speed(args.Integer("--tags", 100, 1, 100000),
+                       args.Integer("--exhaustive", 5, 0, 100000), options, verbose);
         }
         if (mode == "sim") {
           Require(args, mode, {"--dir"});

@@ -67,31 +67,18 @@ struct BenchOptions {
   int nodelet_pid = 0;
 };
 
-double ToDouble(const monitor_common::ParsedArgs& a, const std::string& flag, double fallback) {
-  if (!a.Has(flag)) return fallback;
-  const std::string s = a.Get(flag);
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument("");
-    return v;
-  } catch (const std::exception&) {
-    throw monitor_common::UsageError(flag + ": not a number: '" + s + "'");
-  }
-}
-
 BenchOptions ParseOptions(const monitor_common::ParsedArgs& a) {
   BenchOptions o;
-  o.rate = ToDouble(a, "--rate", o.rate);
-  o.duration_s = ToDouble(a, "--duration", o.duration_s);
-  o.tags = static_cast<int>(ToDouble(a, "--tags", o.tags));
-  o.speed_m_s = ToDouble(a, "--speed", o.speed_m_s);
-  o.batch_period_s = ToDouble(a, "--batch-period", o.batch_period_s);
-  o.latency_s = ToDouble(a, "--latency", o.latency_s);
-  o.seed = static_cast<int>(ToDouble(a, "--seed", o.seed));
-  o.report_period_s = ToDouble(a, "--report-period", o.report_period_s);
-  o.settle_timeout_s = ToDouble(a, "--settle-timeout", o.settle_timeout_s);
-  o.nodelet_pid = static_cast<int>(ToDouble(a, "--nodelet-pid", o.nodelet_pid));
+  o.rate = a.Number("--rate", o.rate);
+  o.duration_s = a.Number("--duration", o.duration_s);
+  o.tags = a.Integer("--tags", o.tags);
+  o.speed_m_s = a.Number("--speed", o.speed_m_s);
+  o.batch_period_s = a.Number("--batch-period", o.batch_period_s);
+  o.latency_s = a.Number("--latency", o.latency_s);
+  o.seed = a.Integer("--seed", o.seed);
+  o.report_period_s = a.Number("--report-period", o.report_period_s);
+  o.settle_timeout_s = a.Number("--settle-timeout", o.settle_timeout_s);
+  o.nodelet_pid = a.Integer("--nodelet-pid", o.nodelet_pid);
   if (o.rate <= 0.0) throw monitor_common::UsageError("--rate must be > 0");
   if (o.duration_s <= 0.0) throw monitor_common::UsageError("--duration must be > 0");
   if (o.tags <= 0) throw monitor_common::UsageError("--tags must be > 0");

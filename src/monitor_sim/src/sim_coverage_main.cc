@@ -31,22 +31,6 @@ const char* kUsage =
     "  --step        sample period [s] (default 0.1)\n"
     "  --stops       also the arms stopped at N angles evenly spaced from -pi (default 0)";
 
-double Number(const monitor_common::ParsedArgs& args, const std::string& key, double fallback,
-              double lo, double hi) {
-  if (!args.Has(key)) return fallback;
-  const std::string s = args.Get(key);
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used == s.size() && v >= lo && v <= hi) return v;
-  } catch (const std::exception&) {
-  }
-  char buf[160];
-  std::snprintf(buf, sizeof(buf), "%s: expected a number in [%g, %g] (got '%s')", key.c_str(), lo,
-                hi, s.c_str());
-  throw UsageError(buf);
-}
-
 struct Row {
   std::string config;
   double phi_rad;
@@ -62,11 +46,11 @@ int Run(int argc, char** argv) {
     std::cout << kUsage << "\n";
     return 0;
   }
-  const double step = Number(args, "--step", 0.1, 1e-3, 100.0);
-  const int stops = static_cast<int>(Number(args, "--stops", 0, 0, 360));
+  const double step = args.Number("--step", 0.1, 1e-3, 100.0);
+  const int stops = args.Integer("--stops", 0, 0, 360);
   const monitor_sim::Scenario scenario = monitor_sim::LoadScenario(args.Get("--scenario"));
   const unsigned seed =
-      static_cast<unsigned>(Number(args, "--seed", scenario.seed, 0, 4294967295.0));
+      static_cast<unsigned>(args.Number("--seed", scenario.seed, 0, 4294967295.0));
   monitor_sim::SimOptions options;
   if (args.Has("--params")) {
     options = monitor_common::OptionsFromYamlFile<monitor_sim::SimOptions>(args.Get("--params"));

@@ -3,6 +3,7 @@
 #ifndef MONITOR_COMMON_COMMAND_LINE_H_
 #define MONITOR_COMMON_COMMAND_LINE_H_
 
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -29,6 +30,15 @@ class ParsedArgs {
     return it == values_.end() ? fallback : it->second;
   }
   bool help() const { return help_; }
+
+  // The flag's value as a number in [lo, hi], or `fallback` when it was not given. Throws
+  // UsageError "<flag>: expected a number in [lo, hi] (got '<value>')" for anything else (a
+  // trailing character, nan, out of range). Integer() also wants a whole number.
+  double Number(const std::string& flag, double fallback,
+                double lo = -std::numeric_limits<double>::max(),
+                double hi = std::numeric_limits<double>::max()) const;
+  int Integer(const std::string& flag, int fallback, int lo = std::numeric_limits<int>::min(),
+              int hi = std::numeric_limits<int>::max()) const;
 
  private:
   friend ParsedArgs ParseArgs(int, char**, const std::vector<std::string>&,
